@@ -33,11 +33,12 @@ void validate(const Eigen::MatrixXd& A, double period_s, const std::vector<std::
 
 // continuous-time figures of one eigenvalue
 void fillPole(Mode& m, double period_s, double deadbeat_abs) {
-  const double r = std::abs(m.z);
-  m.nyquist = m.z.imag() == 0.0 && m.z.real() < 0.0;
+  const double r = std::abs(m.z());
+  m.nyquist = m.z_im == 0.0 && m.z_re < 0.0;
   if (r <= deadbeat_abs) {
     m.deadbeat = true;
-    m.s_per_s = {-kInf, m.nyquist ? kPi / period_s : 0.0};
+    m.s_re_per_s = -kInf;
+    m.s_im_per_s = m.nyquist ? kPi / period_s : 0.0;
     m.frequency_Hz = m.nyquist ? 0.5 / period_s : 0.0;
     m.damping_ratio = 1.0;
     m.time_constant_s = 0.0;
@@ -45,10 +46,11 @@ void fillPole(Mode& m, double period_s, double deadbeat_abs) {
     return;
   }
   // principal branch; arg of a real negative z is +pi, of a pair's upper member in (0, pi)
-  m.s_per_s = std::complex<double>(std::log(r), std::arg(m.z)) / period_s;
-  const double sigma = m.s_per_s.real();
-  const double s_abs = std::abs(m.s_per_s);
-  m.frequency_Hz = std::abs(m.s_per_s.imag()) / (2.0 * kPi);
+  m.s_re_per_s = std::log(r) / period_s;
+  m.s_im_per_s = std::arg(m.z()) / period_s;
+  const double sigma = m.s_re_per_s;
+  const double s_abs = std::abs(m.s_per_s());
+  m.frequency_Hz = std::abs(m.s_im_per_s) / (2.0 * kPi);
   m.damping_ratio = s_abs > 0.0 ? -sigma / s_abs : 0.0;
   m.time_constant_s = sigma != 0.0 ? -1.0 / sigma : kInf;
   m.growth_rate_per_s = sigma;
@@ -79,7 +81,8 @@ std::vector<Mode> modalAnalysis(const Eigen::MatrixXd& A, double period_s,
     const std::complex<double> z = solver.eigenvalues()[k];
     if (z.imag() < 0.0) continue;
     Mode m;
-    m.z = z;
+    m.z_re = z.real();
+    m.z_im = z.imag();
     m.pair = z.imag() > 0.0;
     fillPole(m, period_s, options.deadbeat_abs);
 
@@ -128,7 +131,7 @@ std::string formatModeTable(const std::vector<Mode>& modes) {
     if (m.deadbeat) freq += " (deadbeat)";
     o << "| " << index++ << " | " << freq << " | " << number(m.damping_ratio, 4) << " | "
       << number(m.time_constant_s, 4) << " | " << number(m.growth_rate_per_s, 4) << " | "
-      << number(std::abs(m.z), 6) << " | " << states << " |\n";
+      << number(std::abs(m.z()), 6) << " | " << states << " |\n";
   }
   return o.str();
 }

@@ -33,7 +33,7 @@ TEST(AnalysisJacobian, LinearMapIsRecoveredToRoundOff) {
   const auto modes = modalAnalysis(J, kPeriod_s, {"x", "vx"}, Eigen::Vector2d(1, 1));
   const std::complex<double> s = pole(kKx_N_m, kDx_Ns_m, true);
   // |dz| <= |J - A| moves s by |dz| / (|z| T), |z| ~ 1
-  EXPECT_LT(std::abs(modes[0].s_per_s - s), 2 * tol / kPeriod_s);
+  EXPECT_LT(std::abs(modes[0].s_per_s() - s), 2 * tol / kPeriod_s);
 }
 
 TEST(AnalysisJacobian, NonlinearMapWithinTruncationBound) {

@@ -32,7 +32,7 @@ TEST(AnalysisModal, UnderdampedXAxisGivesTheClosedFormPair) {
   const std::complex<double> s = pole(kKx_N_m, kDx_Ns_m, true);  // the Im > 0 root
   EXPECT_TRUE(m.pair);
   EXPECT_FALSE(m.nyquist);
-  EXPECT_LT(rel(m.s_per_s, s), kPoleRelTol) << m.s_per_s << " vs " << s;
+  EXPECT_LT(rel(m.s_per_s(), s), kPoleRelTol) << m.s_per_s() << " vs " << s;
   const double w_n = std::sqrt(kKx_N_m / kMass_kg);
   const double zeta = kDx_Ns_m / (2.0 * std::sqrt(kMass_kg * kKx_N_m));
   EXPECT_LT(rel(m.damping_ratio, zeta), kPoleRelTol);
@@ -87,7 +87,7 @@ TEST(AnalysisModal, NegativeDampingGivesTheClosedFormGrowth) {
   EXPECT_LT(m.damping_ratio, 0.0);
   EXPECT_GT(m.growth_rate_per_s, 0.0);
   EXPECT_LT(rel(m.growth_rate_per_s, -D / (2.0 * kMass_kg)), kPoleRelTol);
-  EXPECT_LT(rel(m.s_per_s, pole(kKx_N_m, D, true)), kPoleRelTol);
+  EXPECT_LT(rel(m.s_per_s(), pole(kKx_N_m, D, true)), kPoleRelTol);
   EXPECT_LT(m.time_constant_s, 0.0);
   // the mode lives in the x block only
   ASSERT_EQ(m.dominant.size(), 3u);

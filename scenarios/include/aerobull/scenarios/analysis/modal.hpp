@@ -18,19 +18,24 @@ struct ModeComponent {
   double share = 0.0;  ///< |w_i|^2 / sum_j |w_j|^2 of the scaled eigenvector w, in [0, 1]
 };
 
-/// One mode; a complex-conjugate pair is one Mode (the member with Im z > 0). Plain fields with
-/// units in their names, for a JSON writer (non-finite values: write them as null).
+/// One mode; a complex-conjugate pair is one Mode (the member with Im z > 0). Plain double and
+/// string fields with units in their names, so a JSON writer maps them one to one (non-finite
+/// values, e.g. the time constant of a neutral mode, are written as null).
 struct Mode {
-  std::complex<double> z;          ///< discrete eigenvalue of A
-  std::complex<double> s_per_s;    ///< continuous pole log(z) / T [1/s]; real part -inf if deadbeat
-  bool pair = false;               ///< stands for z and conj(z)
-  bool nyquist = false;            ///< z real negative: s = (ln|z| + i pi) / T, f = 1 / (2 T)
-  bool deadbeat = false;           ///< |z| <= ModalOptions::deadbeat_abs: gone in one period
-  double frequency_Hz = 0.0;       ///< |Im s| / (2 pi)
-  double damping_ratio = 0.0;      ///< -Re s / |s|; 0 for s = 0, 1 when deadbeat
-  double time_constant_s = 0.0;    ///< -1 / Re s; +inf for Re s = 0, negative when growing
-  double growth_rate_per_s = 0.0;  ///< Re s; -inf when deadbeat
+  double z_re = 0.0, z_im = 0.0;  ///< discrete eigenvalue z of A
+  /// continuous pole s = log(z) / T [1/s]; s_re_per_s is -inf when deadbeat
+  double s_re_per_s = 0.0, s_im_per_s = 0.0;
+  bool pair = false;                    ///< stands for z and conj(z)
+  bool nyquist = false;                 ///< z real negative: s = (ln|z| + i pi) / T, f = 1 / (2 T)
+  bool deadbeat = false;                ///< |z| <= ModalOptions::deadbeat_abs: gone in one period
+  double frequency_Hz = 0.0;            ///< |Im s| / (2 pi)
+  double damping_ratio = 0.0;           ///< -Re s / |s|; 0 for s = 0, 1 when deadbeat
+  double time_constant_s = 0.0;         ///< -1 / Re s; +inf for Re s = 0, negative when growing
+  double growth_rate_per_s = 0.0;       ///< Re s; -inf when deadbeat
   std::vector<ModeComponent> dominant;  ///< largest shares first
+
+  std::complex<double> z() const { return {z_re, z_im}; }
+  std::complex<double> s_per_s() const { return {s_re_per_s, s_im_per_s}; }
 };
 
 struct ModalOptions {

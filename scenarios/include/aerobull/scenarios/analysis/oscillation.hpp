@@ -77,7 +77,7 @@ std::vector<double> detrend(const std::vector<double>& x, double dt_s,
 ///
 /// Throws std::invalid_argument when `x` is empty or holds a non-finite value, dt_s is not
 /// finite and positive, or an option is out of range (min_periods <= 0, zero_pad_factor < 1,
-/// peak_separation_periods or peak_fit_periods <= 0, min_peaks < 2).
+/// peak_separation_periods or peak_fit_periods <= 0, min_peaks < 2, max_frequency_Hz NaN).
 Oscillation analyzeOscillation(const std::vector<double>& x, double dt_s,
                                const OscillationOptions& options = {});
 

@@ -24,7 +24,7 @@ if(TARGET aerobull)
   endforeach()
 endif()
 
-foreach(subsystem sweep sitl)
+foreach(subsystem sweep sitl calibration)
   if(TARGET aerobull AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}/CMakeLists.txt)
     add_subdirectory(${subsystem})
   endif()

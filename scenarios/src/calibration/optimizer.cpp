@@ -46,55 +46,73 @@ OptimizerResult minimizeNormalized(const Objective& objective, const std::vector
   nlopt::opt opt(options.algorithm == Algorithm::kBobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, n);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
-  opt.set_maxeval(options.max_evals);
+  // the budget is counted here (evaluations of new points); NLopt's count also holds its look
+  // at the start, which is not run again
+  opt.set_maxeval(options.max_evals + 1);
   opt.set_xtol_abs(options.rel_tol);
   opt.set_ftol_rel(options.rel_tol);
 
-  // the first step must fit in the box from x0 on the side it goes to; NLopt then shrinks it
-  // itself near a bound, so a fixed value keeps the run deterministic
+  // a fixed first step (no scaling from x0), so the sequence of points depends on nothing else
   opt.set_initial_step(std::vector<double>(n, options.initial_step));
+
+  std::vector<double> start(x0);
+  for (double& v : start) v = std::clamp(std::isfinite(v) ? v : 0.5, 0.0, 1.0);
 
   OptimizerResult result;
   std::exception_ptr failure;
-  auto call = [&](const std::vector<double>& x) -> double {
-    double cost = kNonFiniteCost;
-    try {
-      cost = objective(x);
-    } catch (...) {
-      failure = std::current_exception();
-      throw nlopt::forced_stop();
-    }
+  bool budget_spent = false;
+  auto record = [&](const std::vector<double>& at) {
+    double cost = objective(at);
     if (!std::isfinite(cost)) cost = kNonFiniteCost;
     const double best =
         result.history.empty() ? cost : std::min(cost, result.history.back().best_cost);
     if (result.history.empty() || cost < result.cost_best) {
-      result.x_best = x;
+      result.x_best = at;
       result.cost_best = cost;
     }
-    result.history.push_back({x, cost, best});
+    result.history.push_back({at, cost, best});
     return cost;
+  };
+  // the initial point is evaluated first, as given: BOBYQA moves a start that lies closer to
+  // a bound than its first step, and the caller wants the cost of its own start
+  record(start);
+  const double x0_cost = result.history.front().cost;
+
+  auto call = [&](const std::vector<double>& at) -> double {
+    if (at == start) return x0_cost;  // NLopt's own look at the start: no second run
+    if (static_cast<int>(result.history.size()) >= options.max_evals) {
+      budget_spent = true;
+      throw nlopt::forced_stop();
+    }
+    try {
+      return record(at);
+    } catch (...) {
+      failure = std::current_exception();
+      throw nlopt::forced_stop();
+    }
   };
   using Call = decltype(call);
   opt.set_min_objective(
-      [](unsigned dim, const double* x, double* /*grad: derivative-free methods pass none*/,
-         void* data) { return (*static_cast<Call*>(data))(std::vector<double>(x, x + dim)); },
+      [](unsigned dim, const double* at, double* /*grad: derivative-free methods pass none*/,
+         void* data) { return (*static_cast<Call*>(data))(std::vector<double>(at, at + dim)); },
       &call);
 
-  std::vector<double> x(x0);
-  for (double& v : x) v = std::clamp(std::isfinite(v) ? v : 0.5, 0.0, 1.0);
+  // NLopt works in x (it may use it as scratch), the start stays as it was
+  std::vector<double> x(start);
   double f = 0.0;
+  if (options.max_evals <= 1) {
+    result.stop_reason = "max_evals reached";
+    return result;
+  }
   try {
     result.stop_reason = reasonOf(opt.optimize(x, f));
   } catch (const nlopt::forced_stop&) {
     if (failure) std::rethrow_exception(failure);
-    result.stop_reason = "forced stop";
+    result.stop_reason = budget_spent ? "max_evals reached" : "forced stop";
   } catch (const nlopt::roundoff_limited&) {
     result.stop_reason = "roundoff limited";
   } catch (const std::exception& e) {
     if (failure) std::rethrow_exception(failure);
-    if (result.history.empty()) {
-      throw std::runtime_error(std::string("calibration: NLopt refused the problem: ") + e.what());
-    }
     result.stop_reason = std::string("stopped: ") + e.what();
   }
   if (failure) std::rethrow_exception(failure);

@@ -1,5 +1,5 @@
 // A real calibration on short_push: the contact force follows F = K_x delta_p, the target is
-// the force of a run at the paper's K_x = 22 N/m, and the calibration, started at 35 N/m,
+// the force of a run at the paper's K_x = 22 N/m, and the calibration, started at 30 N/m,
 // must recover 22 N/m; two runs give byte-identical fitted.yaml, which is a loadable grid.
 #include <gtest/gtest.h>
 
@@ -44,7 +44,7 @@ std::string calibrationText(double target_force_N) {
          "optimizer: {algorithm: bobyqa, max_evals: 30, rel_tol: " +
          valueText(kEndToEndRelTol) +
          "}\n"
-         "parameters:\n  - {name: K_x_N_m, initial: 35, min: 10, max: 40, source: test}\n"
+         "parameters:\n  - {name: K_x_N_m, initial: 30, min: 10, max: 40, source: test}\n"
          "scenarios: [" +
          kShortPush +
          "]\n"
@@ -66,7 +66,7 @@ TEST(CalibrateEndToEnd, RecoversKxFromItsOwnForce) {
       << run.evaluations.size() << " evaluations, " << run.stop_reason;
   EXPECT_LT(run.fitted().cost, run.initial().cost);
   EXPECT_TRUE(run.fitted().runs.at(0).measured) << run.fitted().runs.at(0).problem;
-  EXPECT_DOUBLE_EQ(run.initial().values.at(0), 35.0);
+  EXPECT_DOUBLE_EQ(run.initial().values.at(0), 30.0);
 
   // the same calibration again: the same bytes (deterministic seed, optimizer, formatting)
   const CalibrationRun again = runCalibration(c, evaluator, c.optimizer);

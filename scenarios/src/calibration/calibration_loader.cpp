@@ -110,7 +110,12 @@ double fromNormalized(const Parameter& p, double u) {
   // the bounds themselves come back exactly (u = 0 or 1), not up to rounding
   if (u <= 0.0) return p.min;
   if (u >= 1.0) return p.max;
-  return p.min + u * (p.max - p.min);
+  // 12 significant digits: 0.8, not 0.7999999999999999, in every output, and the run uses the
+  // rounded value, so fitted.yaml re-runs bit for bit; 1e-12 of a value is far below any
+  // optimizer step
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", p.min + u * (p.max - p.min));
+  return std::strtod(buf, nullptr);
 }
 
 std::vector<std::string> scalarParameterNames(const Scenario& probe,

@@ -52,7 +52,8 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
                              const std::string& base_dir, const std::string& scenarios_dir,
                              const std::string& models_dir);
 
-/// Physical value <-> normalized coordinate: u = (v - min) / (max - min).
+/// Physical value <-> normalized coordinate: u = (v - min) / (max - min); fromNormalized
+/// returns the bounds exactly at u = 0 and 1, and otherwise rounds to 12 significant digits.
 double toNormalized(const Parameter& p, double value);
 double fromNormalized(const Parameter& p, double u);
 

@@ -15,7 +15,8 @@ add_library(aerobull_scenario_core
 add_library(aerobull::scenario_core ALIAS aerobull_scenario_core)
 target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json aerobull_warnings)
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json aerobull_warnings
+                              aerobull::sim)  # the plant options' physical bounds
 
 if(TARGET aerobull_sim)
   add_library(aerobull_runner src/runner.cpp src/progress.cpp)

@@ -21,6 +21,8 @@ add_library(aerobull_sim
   src/servo_model.cpp
   src/estimator_model.cpp
   src/contact_sensor.cpp
+  src/geometry_offsets.cpp
+  src/tilt_drive_model.cpp
   src/plant.cpp
 )
 add_library(aerobull::sim ALIAS aerobull_sim)

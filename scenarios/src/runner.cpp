@@ -48,6 +48,23 @@ sim::PlantConfig plantConfigFor(const Scenario& scenario, std::uint64_t seed) {
     config.estimator.latency_enabled = *o.estimator_latency_s > 0.0;
     config.estimator.pose_latency_s = *o.estimator_latency_s;
   }
+  if (o.ee_tip_height_m) config.geometry.ee_tip_height_m = *o.ee_tip_height_m;
+  if (o.hinge_height_m) config.geometry.hinge_height_m = *o.hinge_height_m;
+  if (o.back_thrust_offset_m) config.geometry.back_thrust_offset_m = *o.back_thrust_offset_m;
+  if (o.tilt_drive) config.tilt_drive.enabled = *o.tilt_drive;
+  if (o.tilt_backlash_deg) config.tilt_drive.backlash_rad = *o.tilt_backlash_deg / kRadToDeg;
+  if (o.tilt_compliance_margin_deg) {
+    config.tilt_drive.compliance_margin_rad = *o.tilt_compliance_margin_deg / kRadToDeg;
+  }
+  if (o.tilt_stiffness_Nm_per_rad) {
+    config.tilt_drive.stiffness_Nm_per_rad = *o.tilt_stiffness_Nm_per_rad;
+  }
+  if (o.mocap_velocity) config.estimator.mocap_velocity = *o.mocap_velocity;
+  if (o.mocap_rate_Hz) config.estimator.mocap_rate_Hz = *o.mocap_rate_Hz;
+  if (o.velocity_cutoff_Hz) config.estimator.velocity_filter_cutoff_Hz = *o.velocity_cutoff_Hz;
+  if (o.rotor_hover_speed_ratio) {
+    config.vehicle.rotor.hover_speed_ratio = *o.rotor_hover_speed_ratio;
+  }
   return config;
 }
 

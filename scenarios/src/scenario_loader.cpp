@@ -10,6 +10,10 @@
 #include <set>
 #include <sstream>
 
+#include "aerobull/sim/estimator_model.hpp"
+#include "aerobull/sim/geometry_offsets.hpp"
+#include "aerobull/sim/plant.hpp"
+#include "aerobull/sim/tilt_drive_model.hpp"
 #include "yaml_diagnostics.hpp"
 
 namespace aerobull::scenarios {
@@ -174,9 +178,12 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
 
 void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   if (!r.isMap(n, "plant")) return;
-  r.checkKeys(n, "plant",
-              {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s",
-               "ee_friction", "ee_stiffness_N_m"});
+  r.checkKeys(
+      n, "plant",
+      {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s", "ee_friction",
+       "ee_stiffness_N_m", "ee_tip_height_m", "hinge_height_m", "back_thrust_offset_m",
+       "tilt_drive", "tilt_backlash_deg", "tilt_compliance_margin_deg", "tilt_stiffness_Nm_per_rad",
+       "mocap_velocity", "mocap_rate_Hz", "velocity_cutoff_Hz", "rotor_hover_speed_ratio"});
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");
   p.estimator_noise = r.boolean(n, "plant", "estimator_noise");
@@ -184,6 +191,28 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   p.ee_friction = r.number(n, "plant", "ee_friction", 0.0, kFrictionMax, false);
   p.ee_stiffness_N_m =
       r.number(n, "plant", "ee_stiffness_N_m", kEeStiffnessMin_N_m, kEeStiffnessMax_N_m, false);
+  const double height = sim::kVerticalOffsetBound_m, offset = sim::kThrustOffsetBound_m;
+  p.ee_tip_height_m = r.number(n, "plant", "ee_tip_height_m", -height, height, false);
+  p.hinge_height_m = r.number(n, "plant", "hinge_height_m", -height, height, false);
+  p.back_thrust_offset_m = r.number(n, "plant", "back_thrust_offset_m", -offset, offset, false);
+  p.tilt_drive = r.boolean(n, "plant", "tilt_drive");
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  using Drive = sim::TiltDriveBounds;
+  p.tilt_backlash_deg =
+      r.number(n, "plant", "tilt_backlash_deg", 0.0, Drive::kMaxBacklash_rad * kRadToDeg, false);
+  p.tilt_compliance_margin_deg = r.number(n, "plant", "tilt_compliance_margin_deg", 0.0,
+                                          Drive::kMaxComplianceMargin_rad * kRadToDeg, false);
+  p.tilt_stiffness_Nm_per_rad =
+      r.number(n, "plant", "tilt_stiffness_Nm_per_rad", Drive::kMinStiffness_Nm_per_rad,
+               Drive::kMaxStiffness_Nm_per_rad, false);
+  p.mocap_velocity = r.boolean(n, "plant", "mocap_velocity");
+  using Mocap = sim::MocapBounds;
+  p.mocap_rate_Hz =
+      r.number(n, "plant", "mocap_rate_Hz", Mocap::kMinRate_Hz, Mocap::kMaxRate_Hz, false);
+  p.velocity_cutoff_Hz =
+      r.number(n, "plant", "velocity_cutoff_Hz", Mocap::kMinCutoff_Hz, Mocap::kMaxCutoff_Hz, false);
+  p.rotor_hover_speed_ratio = r.number(n, "plant", "rotor_hover_speed_ratio",
+                                       sim::kMinHoverSpeedRatio, sim::kMaxHoverSpeedRatio, false);
 }
 
 Eigen::Vector3d positionLow() { return {-kHorizontalMax_m, -kHorizontalMax_m, kHeightMin_m}; }

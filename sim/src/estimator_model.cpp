@@ -26,7 +26,16 @@ void EstimatorModel::configure(const EstimatorParams& params, double dt_s) {
   if (!ok) {
     throw std::invalid_argument("EstimatorModel: need dt > 0 and latencies, noise levels >= 0");
   }
+  if (params.mocap_velocity && !(params.mocap_rate_Hz >= MocapBounds::kMinRate_Hz &&
+                                 params.mocap_rate_Hz <= MocapBounds::kMaxRate_Hz &&
+                                 params.velocity_filter_cutoff_Hz >= MocapBounds::kMinCutoff_Hz &&
+                                 params.velocity_filter_cutoff_Hz <= MocapBounds::kMaxCutoff_Hz)) {
+    throw std::invalid_argument(
+        "EstimatorModel: mocap rate must be in [100, 240] Hz and the velocity cut-off in [5, 60] "
+        "Hz");
+  }
   params_ = params;
+  dt_s_ = dt_s;
   pose_delay_steps_ = delaySteps(params.pose_latency_s, dt_s, params.latency_enabled);
   rate_delay_steps_ = delaySteps(params.angular_velocity_latency_s, dt_s, params.latency_enabled);
   history_.assign(static_cast<std::size_t>(std::max(pose_delay_steps_, rate_delay_steps_) + 1),
@@ -39,11 +48,45 @@ void EstimatorModel::reset(const controller::State& state, std::uint64_t seed) {
   head_ = 0;
   rng_.seed(seed);
   has_spare_normal_ = false;
+  step_ = 0;
+  last_sample_step_ = 0;
+  samples_taken_ = 1;
+  sample_ = state;
+  v_filtered_W_ = state.v_WB_W;
 }
 
 void EstimatorModel::push(const controller::State& state) {
   head_ = (head_ + 1) % static_cast<int>(history_.size());
-  history_[static_cast<std::size_t>(head_)] = state;
+  history_[static_cast<std::size_t>(head_)] =
+      params_.mocap_velocity ? mocapMeasurement(state) : state;
+}
+
+controller::State EstimatorModel::mocapMeasurement(const controller::State& truth) {
+  // a sample is due when the mocap clock (samples at n / rate since reset) passes a physics step;
+  // the difference uses the true spacing of the physics steps it fell on
+  ++step_;
+  const double t_s = static_cast<double>(step_) * dt_s_;
+  if (t_s * params_.mocap_rate_Hz >= static_cast<double>(samples_taken_)) {
+    ++samples_taken_;
+    Eigen::Vector3d n_p;
+    for (int i = 0; i < 3; ++i) n_p[i] = gaussian();
+    const Eigen::Vector3d p_sample =
+        truth.p_WB_W + (params_.noise_enabled ? params_.position_noise_m : 0.0) * n_p;
+    const double spacing_s = static_cast<double>(step_ - last_sample_step_) * dt_s_;
+    const Eigen::Vector3d v_difference = (p_sample - sample_.p_WB_W) / spacing_s;
+    // first-order low-pass, exact for a step held over the sample spacing
+    const double blend = 1.0 - std::exp(-2.0 * kPi * params_.velocity_filter_cutoff_Hz * spacing_s);
+    v_filtered_W_ += blend * (v_difference - v_filtered_W_);
+    sample_.p_WB_W = p_sample;
+    sample_.R_WB = truth.R_WB;
+    last_sample_step_ = step_;
+  }
+  controller::State out = sample_;
+  out.v_WB_W = v_filtered_W_;
+  out.w_B = truth.w_B;
+  out.plate_position_m = truth.plate_position_m;
+  out.tilt_rad = truth.tilt_rad;
+  return out;
 }
 
 const controller::State& EstimatorModel::delayed(int steps) const {
@@ -82,8 +125,11 @@ controller::State EstimatorModel::estimate(double plate_position_m, double tilt_
   for (int i = 0; i < 3; ++i) n_R[i] = gaussian();
   for (int i = 0; i < 3; ++i) n_v[i] = gaussian();
   for (int i = 0; i < 3; ++i) n_w[i] = gaussian();
-  out.p_WB_W += params_.position_noise_m * n_p;
-  out.v_WB_W += params_.velocity_noise_m_s * n_v;
+  // the mocap path's position noise is in its samples, its velocity noise comes from them
+  if (!params_.mocap_velocity) {
+    out.p_WB_W += params_.position_noise_m * n_p;
+    out.v_WB_W += params_.velocity_noise_m_s * n_v;
+  }
   out.w_B += params_.angular_velocity_noise_rad_s * n_w;
   // attitude noise as a small body-frame rotation
   const Eigen::Vector3d rotation_vector = params_.attitude_noise_rad * n_R;

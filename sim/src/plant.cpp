@@ -66,8 +66,22 @@ Plant::Plant(ModelPtr model, const PlantConfig& config)
     : config_(config),
       model_(std::move(model)),
       data_(makeData(model_.get())),
-      contact_sensor_(model_.get()) {
+      contact_sensor_(model_.get()),
+      tilt_drive_(config.tilt_drive) {
   checkModel();
+  applyGeometryOffsets(model_.get(), data_.get(), config_.geometry);
+  if (config_.tilt_drive.enabled) {
+    // the drive's torque law replaces the MJCF's PD: ctrl becomes the hinge torque
+    mjModel* m = model_.get();
+    const int a = tilt_actuator_;
+    std::fill(m->actuator_gainprm + a * mjNGAIN, m->actuator_gainprm + (a + 1) * mjNGAIN, 0.0);
+    std::fill(m->actuator_biasprm + a * mjNBIAS, m->actuator_biasprm + (a + 1) * mjNBIAS, 0.0);
+    m->actuator_gainprm[a * mjNGAIN] = 1.0;
+    m->actuator_biastype[a] = mjBIAS_NONE;
+    m->actuator_forcerange[2 * a] = -config_.tilt_drive.stall_torque_Nm;
+    m->actuator_forcerange[2 * a + 1] = config_.tilt_drive.stall_torque_Nm;
+    m->actuator_forcelimited[a] = 1;
+  }
   const double dt = model_->opt.timestep;
   const double omega_max = config_.vehicle.maxRotorSpeed_rad_s();
   motors_.configure(config_.motor, config_.vehicle.rotor.min_speed_ratio * omega_max, omega_max,
@@ -215,7 +229,12 @@ void Plant::applyControls() {
   const double kt = config_.vehicle.rotor.kt_N_s2;
   const controller::RotorArray& omega = motors_.speeds_rad_s();
   for (int i = 0; i < kNumRotors; ++i) d->ctrl[rotor_actuator_[i]] = kt * omega[i] * omega[i];
-  d->ctrl[tilt_actuator_] = tilt_servo_.goal() + tilt_kv_over_kp_s_ * tilt_servo_.goalRate();
+  if (config_.tilt_drive.enabled) {
+    d->ctrl[tilt_actuator_] = tilt_drive_.torque_Nm(
+        tilt_drive_.quantizedGoal_rad(tilt_servo_.goal()), d->qpos[tilt_qpos_], d->qvel[tilt_dof_]);
+  } else {
+    d->ctrl[tilt_actuator_] = tilt_servo_.goal() + tilt_kv_over_kp_s_ * tilt_servo_.goalRate();
+  }
   d->ctrl[shift_actuator_] = plate_servo_.goal() + shift_kv_over_kp_s_ * plate_servo_.goalRate();
 }
 

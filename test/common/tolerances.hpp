@@ -18,4 +18,17 @@ inline constexpr double kPinvRelTol = 1e-9;
 /// O(10 N): kPinvRelTol x 1e2 magnitude.
 inline constexpr double kWrenchAbsTol_N = 1e-7;
 
+// ---- plant fidelity options (test/sim/fidelity_options_test.cpp) ---------------------------
+/// Positions, moments and torques that MuJoCo's kinematics computes from the offsets in a few
+/// products of O(1) numbers: round-off, with margin for the model's typed decimals (1e-12 m).
+inline constexpr double kKinematicsTol = 1e-9;
+/// A hinge settled against a constant load under the tilt drive: the slow closed-loop pole
+/// (stiffness / damping = 38 /s) has decayed by e^-70 after 2 s, and the 1 ms explicit step of
+/// the drive torque leaves no steady error; what remains is round-off of the equilibrium.
+inline constexpr double kSettledAngleTol_rad = 1e-7;
+/// A mocap-differenced velocity compared with its discrete transfer function in steady state:
+/// the filter's pole (0.37 at 125 Hz, 20 Hz cut-off) has decayed to 1e-100 after 250 samples;
+/// round-off of the differences of 1 m positions over 8 ms is ~1e-13 m/s.
+inline constexpr double kDiscreteResponseTol_m_s = 1e-9;
+
 }  // namespace aerobull::test

@@ -50,6 +50,21 @@ struct PlantOverrides {
   std::optional<double> estimator_latency_s;
   std::optional<double> ee_friction;
   std::optional<double> ee_stiffness_N_m;
+  // geometry offsets of the force points (sim::GeometryOffsets)
+  std::optional<double> ee_tip_height_m;
+  std::optional<double> hinge_height_m;
+  std::optional<double> back_thrust_offset_m;
+  // the AX-12A tilt drive's torque law (sim::TiltDriveParams)
+  std::optional<bool> tilt_drive;
+  std::optional<double> tilt_backlash_deg;
+  std::optional<double> tilt_compliance_margin_deg;
+  std::optional<double> tilt_stiffness_Nm_per_rad;
+  // velocity from differenced motion capture (sim::EstimatorParams)
+  std::optional<bool> mocap_velocity;
+  std::optional<double> mocap_rate_Hz;
+  std::optional<double> velocity_cutoff_Hz;
+  // the real rotors' top speed, as a hover speed ratio (plant only; the controller keeps its own)
+  std::optional<double> rotor_hover_speed_ratio;
 };
 
 struct InitialState {

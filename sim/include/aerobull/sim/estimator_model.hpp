@@ -3,6 +3,7 @@
 // a few ms latency, gyro-based angular velocity with less). Seeded, deterministic, no clocks.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -32,6 +33,29 @@ struct EstimatorParams {
   double angular_velocity_noise_rad_s = 0.005;
   /// Seed of the noise sequence; the same seed gives the same sequence.
   std::uint64_t seed = 1;
+
+  /// Off (shipped): position and linear velocity are the true ones, delayed, with white noise.
+  /// On: as a motion-capture system delivers them. The pose is sampled at mocap_rate_Hz (held in
+  /// between, position noise added to each sample), the linear velocity is the difference of
+  /// successive samples through a first-order low-pass at velocity_filter_cutoff_Hz (what a
+  /// mocap driver or a vision-fed EKF without IMU fusion gives), both then delayed by the pose
+  /// latency; velocity_noise_m_s is not added (the noise comes from the differenced samples).
+  /// The angular velocity stays the gyro's. Source: assumed, see MODEL_CARD "estimator model".
+  bool mocap_velocity = false;
+  /// Motion-capture rate [Hz]; bounds [100, 240] (OptiTrack systems of the paper's kind).
+  double mocap_rate_Hz = 120.0;
+  /// Cut-off of the velocity low-pass [Hz]; bounds [5, 60]: below 5 Hz the velocity lags the
+  /// 1-2 Hz vehicle modes by more than 20 deg, above 60 Hz differenced 0.5 mm noise at 120 Hz
+  /// exceeds 0.1 m/s.
+  double velocity_filter_cutoff_Hz = 20.0;
+};
+
+/// Bounds of the mocap options, one place for the loader and the tests.
+struct MocapBounds {
+  static constexpr double kMinRate_Hz = 100.0;
+  static constexpr double kMaxRate_Hz = 240.0;
+  static constexpr double kMinCutoff_Hz = 5.0;
+  static constexpr double kMaxCutoff_Hz = 60.0;
 };
 
 /// Keeps the recent true states in a fixed ring buffer at the physics rate and returns the
@@ -47,7 +71,7 @@ class EstimatorModel {
   /// sequence from `seed`.
   void reset(const controller::State& state, std::uint64_t seed);
 
-  /// Records the true state after one physics step.
+  /// Records the true state after one physics step (and takes a mocap sample when one is due).
   void push(const controller::State& state);
 
   /// The estimate now: pose and linear velocity from pose_latency ago, angular velocity from
@@ -62,6 +86,8 @@ class EstimatorModel {
  private:
   const controller::State& delayed(int steps) const;
   double gaussian();
+  /// The pose and velocity the mocap path delivers now, with the true angular velocity.
+  controller::State mocapMeasurement(const controller::State& truth);
 
   EstimatorParams params_;
   int pose_delay_steps_ = 0;
@@ -73,6 +99,14 @@ class EstimatorModel {
   // std::normal_distribution so the sequence is the same with every standard library.
   double spare_normal_ = 0.0;
   bool has_spare_normal_ = false;
+
+  // mocap path (mocap_velocity on): physics steps since reset, the last sample and the filter
+  double dt_s_ = 0.0;
+  long long step_ = 0;
+  long long last_sample_step_ = 0;
+  long long samples_taken_ = 0;
+  controller::State sample_;  ///< last mocap sample (noisy position), held between samples
+  Eigen::Vector3d v_filtered_W_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace aerobull::sim

@@ -21,14 +21,23 @@
 #include "aerobull/controller/types.hpp"
 #include "aerobull/sim/contact_sensor.hpp"
 #include "aerobull/sim/estimator_model.hpp"
+#include "aerobull/sim/geometry_offsets.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/motor_model.hpp"
 #include "aerobull/sim/servo_model.hpp"
+#include "aerobull/sim/tilt_drive_model.hpp"
 
 namespace aerobull::sim {
 
 /// Everything of the plant that is not in the MJCF. Physical defaults with their sources are in
 /// the member structs and in models/MODEL_CARD.md.
+/// Bounds of the plant's rotor hover speed ratio Omega_hover / Omega_max (PlantConfig::vehicle):
+/// the paper says "approx. 0.5" of the maximum speed; read as a thrust fraction (the PX4
+/// normalised command of a thrust-linear mixer) the same words mean sqrt(0.5) = 0.707 in speed.
+/// 0.75 leaves room for battery sag under the pushing load (models/MODEL_CARD.md, "Rotors").
+inline constexpr double kMinHoverSpeedRatio = 0.5;
+inline constexpr double kMaxHoverSpeedRatio = 0.75;
+
 struct PlantConfig {
   /// The simulated vehicle's rotor coefficients and speed limits (k_t, k_b/k_t, Omega_max from
   /// the hover ratio, Omega_min ratio): by default the paper's, the same the controller uses.
@@ -40,6 +49,12 @@ struct PlantConfig {
   ServoParams tilt_servo = tiltServoDefaults();
   ServoParams plate_servo = plateServoDefaults();
   EstimatorParams estimator;
+  /// Heights and offsets of the force points the controller assumes in the CoM plane
+  /// (geometry_offsets.hpp); all zero in the shipped model.
+  GeometryOffsets geometry;
+  /// The AX-12A and gear pair as a torque law with dead zone (tilt_drive_model.hpp); off in the
+  /// shipped model, which uses the MJCF's stiff PD.
+  TiltDriveParams tilt_drive;
 };
 
 /// Initial condition of a run. Velocities of the joints are zero.
@@ -155,6 +170,7 @@ class Plant {
   MotorModel motors_;
   RateLimitedServo tilt_servo_;
   RateLimitedServo plate_servo_;
+  TiltDrive tilt_drive_;
   EstimatorModel estimator_;
 
   // model indices, looked up once

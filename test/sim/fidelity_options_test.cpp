@@ -1,0 +1,225 @@
+// The plant's fidelity options, each alone against an answer known in closed form: the geometry
+// offsets (tip height, hinge height, thrust points off the hinge), the AX-12A tilt drive's torque
+// law with its dead zone, the mocap-differenced velocity, the rotors' real top speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "../common/tolerances.hpp"
+#include "aerobull/sim/estimator_model.hpp"
+#include "aerobull/sim/geometry_offsets.hpp"
+#include "aerobull/sim/model_loader.hpp"
+#include "aerobull/sim/model_names.hpp"
+#include "aerobull/sim/plant.hpp"
+#include "aerobull/sim/tilt_drive_model.hpp"
+#include "sim_test_support.hpp"
+
+namespace aerobull::sim {
+namespace {
+
+using aerobull::test::kDiscreteResponseTol_m_s;
+using aerobull::test::kKinematicsTol;
+using aerobull::test::kSettledAngleTol_rad;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt_s = 0.001;
+
+struct LoadedVehicle {
+  ModelPtr model = loadModel(vehicleModelPath());
+  DataPtr data = makeData(model.get());
+  int id(mjtObj type, const char* name) const { return mj_name2id(model.get(), type, name); }
+};
+
+TEST(GeometryOffsets, TipAtItsHeightAndTheCoMStaysAtOB) {
+  LoadedVehicle v;
+  GeometryOffsets offsets;
+  offsets.ee_tip_height_m = 0.07;
+  offsets.hinge_height_m = -0.02;
+  applyGeometryOffsets(v.model.get(), v.data.get(), offsets);
+  mj_forward(v.model.get(), v.data.get());
+  const mjData* d = v.data.get();
+  const int base = v.id(mjOBJ_BODY, names::kBaseBody);
+  const int tip = v.id(mjOBJ_SITE, names::kEeContactSite);
+  const int tilt = v.id(mjOBJ_BODY, names::kTiltBody);
+  const double base_z = d->xpos[3 * base + 2];
+  EXPECT_NEAR(d->site_xpos[3 * tip + 2] - base_z, 0.07, kKinematicsTol);
+  EXPECT_NEAR(d->xpos[3 * tilt + 2] - base_z, -0.02, kKinematicsTol);
+  // the base's CoM moved down by what the plunger and the tilting assembly moved up
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(d->subtree_com[3 * base + k], d->xpos[3 * base + k], kKinematicsTol) << k;
+  }
+}
+
+TEST(GeometryOffsets, APushAtTheRaisedTipPitchesByPTimesH) {
+  LoadedVehicle v;
+  const double h_m = 0.07, push_N = 20.0;
+  GeometryOffsets offsets;
+  offsets.ee_tip_height_m = h_m;
+  applyGeometryOffsets(v.model.get(), v.data.get(), offsets);
+  mj_forward(v.model.get(), v.data.get());
+  mjData* d = v.data.get();
+  const int tip = v.id(mjOBJ_SITE, names::kEeContactSite);
+  const int ee = v.id(mjOBJ_BODY, names::kEeBody);
+  const int root = v.id(mjOBJ_JOINT, names::kRootJoint);
+  // the wall's reaction -P x_B at the tip; level vehicle, so body and world axes agree
+  mjtNum force[3] = {-push_N, 0.0, 0.0}, torque[3] = {0.0, 0.0, 0.0};
+  mjtNum point[3] = {d->site_xpos[3 * tip], d->site_xpos[3 * tip + 1], d->site_xpos[3 * tip + 2]};
+  mj_applyFT(v.model.get(), d, force, torque, point, ee, d->qfrc_applied);
+  // (r x F)_y about O_B = z F_x - x F_z = h (-P): the nose-up moment of the paper's "momentum arm"
+  const int pitch_dof = v.model->jnt_dofadr[root] + 4;
+  EXPECT_NEAR(d->qfrc_applied[pitch_dof], -push_N * h_m, kKinematicsTol);
+}
+
+TEST(GeometryOffsets, ThrustOffTheHingeAxisLoadsTheHinge) {
+  LoadedVehicle v;
+  const double e_m = 0.02, thrust_N = 6.0;
+  GeometryOffsets offsets;
+  offsets.back_thrust_offset_m = e_m;
+  applyGeometryOffsets(v.model.get(), v.data.get(), offsets);
+  const int rotor3 = v.id(mjOBJ_ACTUATOR, names::kRotors[2]);
+  const int tilt_dof = v.model->jnt_dofadr[v.id(mjOBJ_JOINT, names::kTiltJoint)];
+  v.data->ctrl[rotor3] = thrust_N;
+  mj_forward(v.model.get(), v.data.get());
+  // thrust T along z_tilt at x_tilt = e: (r x F)_y = -e T about the hinge
+  EXPECT_NEAR(v.data->qfrc_actuator[tilt_dof], -e_m * thrust_N, kKinematicsTol);
+}
+
+TEST(GeometryOffsets, RefusesOffsetsBeyondTheAirframe) {
+  LoadedVehicle v;
+  GeometryOffsets offsets;
+  offsets.ee_tip_height_m = kVerticalOffsetBound_m * 1.01;
+  EXPECT_THROW(applyGeometryOffsets(v.model.get(), v.data.get(), offsets), std::invalid_argument);
+  offsets = {};
+  offsets.back_thrust_offset_m = -kThrustOffsetBound_m * 1.01;
+  EXPECT_THROW(applyGeometryOffsets(v.model.get(), v.data.get(), offsets), std::invalid_argument);
+  offsets = {};
+  offsets.hinge_height_m = std::nan("");
+  EXPECT_THROW(applyGeometryOffsets(v.model.get(), v.data.get(), offsets), std::invalid_argument);
+}
+
+TEST(TiltDrive, DeadZoneThenPLawWithBackEmfDampingAndStall) {
+  TiltDriveParams p;
+  p.compliance_margin_rad = 0.005;
+  p.backlash_rad = 0.010;
+  const TiltDrive drive(p);
+  const double dz = 0.005 + 0.010 / 2.0;
+  EXPECT_DOUBLE_EQ(drive.deadZone_rad(), dz);
+  EXPECT_EQ(drive.torque_Nm(dz * 0.99, 0.0, 0.0), 0.0);
+  EXPECT_EQ(drive.torque_Nm(-dz * 0.99, 0.0, 5.0), 0.0);  // no damping while disengaged
+  EXPECT_NEAR(drive.torque_Nm(dz + 0.02, 0.0, 0.0), p.stiffness_Nm_per_rad * 0.02, 1e-12);
+  EXPECT_NEAR(drive.torque_Nm(-dz - 0.02, 0.0, 0.1),
+              -p.stiffness_Nm_per_rad * 0.02 - p.damping_Nm_s_per_rad * 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(drive.torque_Nm(1.0, 0.0, 0.0), p.stall_torque_Nm);
+  EXPECT_DOUBLE_EQ(drive.torque_Nm(-1.0, 0.0, 0.0), -p.stall_torque_Nm);
+}
+
+TEST(TiltDrive, GoalsRoundToTheServosResolution) {
+  const TiltDrive drive;  // 300 deg / 1024
+  const double unit = 300.0 / 1024.0 * kPi / 180.0;
+  EXPECT_NEAR(drive.quantizedGoal_rad(0.4 * unit), 0.0, 1e-15);
+  EXPECT_NEAR(drive.quantizedGoal_rad(0.6 * unit), unit, 1e-6);
+  EXPECT_NEAR(drive.quantizedGoal_rad(-10.4 * unit), -10.0 * unit, 1e-5);
+  TiltDriveParams bad;
+  bad.backlash_rad = -0.001;
+  EXPECT_THROW(TiltDrive{bad}, std::invalid_argument);
+}
+
+// A hinge with the tilting assembly's inertia, a constant load torque, the drive holding goal 0:
+// it settles where the P law beyond the dead zone balances the load,
+// theta = -(dead zone + load / stiffness).
+TEST(TiltDrive, ALoadedHingeSettlesBeyondTheDeadZone) {
+  const char* mjcf = R"(<mujoco><option timestep="0.001"/><worldbody><body>
+      <joint name="hinge" type="hinge" axis="0 1 0"/>
+      <inertial pos="0 0 0" mass="0.32" diaginertia="0.0155 0.0008 0.0149"/></body></worldbody>
+      <actuator><motor joint="hinge" gear="1"/></actuator></mujoco>)";
+  ModelPtr model = loadModel(test::writeTempFile("tilt_hinge.xml", mjcf));
+  DataPtr data = makeData(model.get());
+  const TiltDrive drive;  // datasheet defaults, 0.5 deg backlash
+  const double load_Nm = 0.2;
+  for (int k = 0; k < 2000; ++k) {
+    data->qfrc_applied[0] = load_Nm;
+    data->ctrl[0] = drive.torque_Nm(0.0, data->qpos[0], data->qvel[0]);
+    mj_step(model.get(), data.get());
+  }
+  const double expected =
+      drive.deadZone_rad() + load_Nm / TiltDrive{}.params().stiffness_Nm_per_rad;
+  EXPECT_NEAR(data->qpos[0], expected, kSettledAngleTol_rad);
+}
+
+// p = A sin(w t) sampled at 125 Hz (every 8 physics steps), differenced and low-passed:
+// v_k = Re{ H(e^{jwT}) A w ... } with H(z) = (1 - z^-1) / T * b / (1 - (1 - b) z^-1),
+// b = 1 - exp(-2 pi f_c T). Compared at the physics steps where a new sample lands.
+TEST(MocapVelocity, MatchesTheDiscreteTransferFunction) {
+  EstimatorParams params;
+  params.noise_enabled = false;
+  params.latency_enabled = false;
+  params.mocap_velocity = true;
+  params.mocap_rate_Hz = 125.0;
+  params.velocity_filter_cutoff_Hz = 20.0;
+  EstimatorModel estimator;
+  estimator.configure(params, kDt_s);
+  const double A_m = 0.01, w_rad_s = 2.0 * kPi * 3.0, T_s = 1.0 / 125.0;
+  auto truthAt = [&](int n) {
+    controller::State s;
+    s.p_WB_W = Eigen::Vector3d(A_m * std::sin(w_rad_s * n * kDt_s), 0.0, 1.0);
+    s.v_WB_W = Eigen::Vector3d(A_m * w_rad_s * std::cos(w_rad_s * n * kDt_s), 0.0, 0.0);
+    return s;
+  };
+  estimator.reset(truthAt(0), 1);
+  const double b = 1.0 - std::exp(-2.0 * kPi * 20.0 * T_s);
+  const std::complex<double> z = std::polar(1.0, w_rad_s * T_s);
+  const std::complex<double> H = (1.0 - 1.0 / z) / T_s * b / (1.0 - (1.0 - b) / z);
+  int compared = 0;
+  for (int n = 1; n <= 4000; ++n) {
+    estimator.push(truthAt(n));
+    if (n % 8 != 0 || n < 2000) continue;
+    // the response to A sin(w t) is A |H| sin(w t + arg H)
+    const double expected = A_m * std::abs(H) * std::sin(w_rad_s * n * kDt_s + std::arg(H));
+    EXPECT_NEAR(estimator.estimate(0.0, 0.0).v_WB_W.x(), expected, kDiscreteResponseTol_m_s) << n;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 251);  // samples at 2000, 2008, ..., 4000 ms
+  // and the answer is not the truth: the filter lags it (about 11 deg at 3 Hz)
+  EXPECT_GT(std::abs(std::arg(H / std::complex<double>(0.0, w_rad_s))), 0.1);
+}
+
+TEST(MocapVelocity, HoldsThePoseBetweenSamplesAndRejectsRatesOutOfBounds) {
+  EstimatorParams params;
+  params.noise_enabled = false;
+  params.latency_enabled = false;
+  params.mocap_velocity = true;
+  params.mocap_rate_Hz = 125.0;
+  EstimatorModel estimator;
+  estimator.configure(params, kDt_s);
+  controller::State s;
+  estimator.reset(s, 1);
+  for (int n = 1; n <= 7; ++n) {
+    s.p_WB_W.x() = n * 1e-3;
+    estimator.push(s);
+    EXPECT_EQ(estimator.estimate(0.0, 0.0).p_WB_W.x(), 0.0) << n;  // no new sample yet
+  }
+  s.p_WB_W.x() = 8e-3;
+  estimator.push(s);
+  EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 8e-3, 1e-15);
+  params.mocap_rate_Hz = MocapBounds::kMaxRate_Hz + 1.0;
+  EXPECT_THROW(estimator.configure(params, kDt_s), std::invalid_argument);
+}
+
+TEST(RotorTopSpeed, PlantClampsAtItsOwnMaximum) {
+  PlantConfig config;
+  config.vehicle.rotor.hover_speed_ratio = 0.707;
+  Plant plant(defaultScenePath(), config);
+  const double hover_rad_s = std::sqrt(config.vehicle.mass.m_kg * controller::kGravity_m_s2 /
+                                       (8.0 * config.vehicle.rotor.kt_N_s2));
+  EXPECT_NEAR(plant.maxRotorSpeed_rad_s(), hover_rad_s / 0.707, 1e-9);
+  controller::ActuatorCommand full;
+  full.tilt_rad = 0.0;
+  full.plate_position_m = 0.0;
+  full.rotor_speed_rad_s.fill(2000.0);
+  for (int k = 0; k < 100; ++k) plant.step(full);
+  for (double w : plant.rotorSpeeds_rad_s()) EXPECT_LE(w, plant.maxRotorSpeed_rad_s());
+}
+
+}  // namespace
+}  // namespace aerobull::sim

@@ -2,7 +2,7 @@
 # built and tested without the controller:
 #   aerobull_hw_io  Dynamixel codecs and buses, serial transport, pseudo-terminals, servo
 #                   emulators and drivers, unit maps, PX4 message mirrors, the periodic timer.
-#                   POSIX only.
+#                   POSIX only (and the header-only angle constants, aerobull::angles).
 #   aerobull_hw     the control loop around the Controller: state sources, actuator sinks, the
 #                   hold-then-disarm guard, the PX4 and servo adapters. Links aerobull::controller,
 #                   the one target the simulator links too (checked in test/hw).
@@ -31,7 +31,8 @@ add_library(aerobull::hw_io ALIAS aerobull_hw_io)
 target_include_directories(aerobull_hw_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # util: openpty (part of libc since glibc 2.34, still a separate library before)
-target_link_libraries(aerobull_hw_io PUBLIC Threads::Threads util PRIVATE aerobull_warnings)
+target_link_libraries(aerobull_hw_io PUBLIC aerobull::angles Threads::Threads util
+  PRIVATE aerobull_warnings)
 target_compile_features(aerobull_hw_io PUBLIC cxx_std_17)
 
 add_library(aerobull_hw

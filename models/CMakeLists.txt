@@ -29,4 +29,4 @@ add_executable(aerobull_generate_meshes
   tools/generator/generate_meshes.cpp
   tools/generator/mesh_builder.cpp
 )
-target_link_libraries(aerobull_generate_meshes PRIVATE Eigen3::Eigen aerobull_warnings)
+target_link_libraries(aerobull_generate_meshes PRIVATE aerobull::angles Eigen3::Eigen aerobull_warnings)

@@ -1,4 +1,5 @@
 #include "aerobull/controller/allocation.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -8,7 +9,6 @@
 namespace aerobull::controller {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Each round of the active set releases one rotor after fixing at least one; 3 x 8 rounds
 // bound a solve that round-off could otherwise make cycle between equivalent sets.
 constexpr int kMaxActiveSetRounds = 3 * kNumRotors;

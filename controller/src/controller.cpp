@@ -5,25 +5,11 @@
 
 #include "aerobull/controller/allocation.hpp"
 #include "aerobull/controller/desired_attitude.hpp"
+#include "aerobull/controller/finite.hpp"
 #include "aerobull/controller/impedance_controller.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
 
 namespace aerobull::controller {
-namespace {
-
-bool allFinite(const State& s) {
-  return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.R_WB.allFinite() && s.w_B.allFinite() &&
-         std::isfinite(s.plate_position_m) && std::isfinite(s.tilt_rad);
-}
-
-bool allFinite(const Reference& r) {
-  return r.p_W.allFinite() && r.v_W.allFinite() && r.a_W.allFinite() && r.w_B.allFinite() &&
-         r.dw_B.allFinite() && std::isfinite(r.pitch_rad) && std::isfinite(r.yaw_rad) &&
-         std::isfinite(r.plate_position_m);
-}
-
-}  // namespace
-
 Controller::Controller(const ControllerParams& params)
     : params_(params),
       attitude_(params.gains),
@@ -39,7 +25,7 @@ ActuatorCommand Controller::update(const State& state, const Reference& referenc
   Diagnostics& diag = diagnostics_;
 
   // a NaN in is "no command" out: the adapters hold or disarm on it, nothing is computed from it
-  diag.input_invalid = !allFinite(state) || !allFinite(reference) || !std::isfinite(dt_s);
+  diag.input_invalid = !isFinite(state) || !isFinite(reference) || !std::isfinite(dt_s);
   if (diag.input_invalid) return ActuatorCommand{};
 
   // selective impedance on O_B, world frame

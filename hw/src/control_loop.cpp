@@ -5,16 +5,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "aerobull/controller/finite.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/periodic_timer.hpp"
 
 namespace aerobull::hw {
 namespace {
-
-bool finite(const controller::State& s) {
-  return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.R_WB.allFinite() && s.w_B.allFinite() &&
-         std::isfinite(s.plate_position_m) && std::isfinite(s.tilt_rad);
-}
 
 LoopCounters since(const LoopCounters& now, const LoopCounters& then) {
   LoopCounters d;
@@ -146,7 +142,7 @@ const CycleRecord& ControlLoop::step(double time_s) {
       }
     }
   }
-  if (fresh && !finite(state_)) {
+  if (fresh && !controller::isFinite(state_)) {
     fresh = false;
     ++counters_.invalid_states;
   }

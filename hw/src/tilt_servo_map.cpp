@@ -11,7 +11,7 @@
 namespace aerobull::hw {
 namespace {
 
-constexpr double kRadToDeg = kDegPerRad;
+using controller::kRadToDeg;
 
 double servoRadPerTick() {
   return ax12a::kPositionRange_deg / kRadToDeg /

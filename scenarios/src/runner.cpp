@@ -1,4 +1,5 @@
 #include "aerobull/scenarios/runner.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -14,7 +15,7 @@
 namespace aerobull::scenarios {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+using controller::kRadToDeg;
 
 std::array<double, 3> degrees(const Eigen::Vector3d& v_rad) {
   return {v_rad.x() * kRadToDeg, v_rad.y() * kRadToDeg, v_rad.z() * kRadToDeg};

@@ -1,4 +1,5 @@
 #include "aerobull/scenarios/scenario_loader.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -16,7 +17,7 @@ namespace aerobull::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using controller::kDegToRad;
 
 // physical ranges of the fields; the reasons are in the README's scenario reference
 constexpr double kMaxDuration_s = 3600.0;

@@ -1,4 +1,5 @@
 #include "aerobull/sim/estimator_model.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,7 +9,7 @@
 namespace aerobull::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 // 53 random mantissa bits -> uniform in (0, 1]: never 0, so log() in Box-Muller stays finite.
 constexpr double kTwoPow53 = 9007199254740992.0;
 

@@ -1,4 +1,5 @@
 #include "aerobull/sim/servo_model.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace aerobull::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 constexpr double kRadPerRev = 2.0 * kPi;
 constexpr double kSecondsPerMinute = 60.0;
 

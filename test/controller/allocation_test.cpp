@@ -1,5 +1,6 @@
 // Allocation: H(alpha) against hand-derived columns, the tilt formula, bounded solutions.
 #include "aerobull/controller/allocation.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +12,7 @@
 namespace aerobull::controller {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = kDegToRad;
 
 // The paper's rotor layout written out by hand (not through rotorPosition_B): x sign (front
 // +), y sign (2,7,3,8 at +W), drag sign (-1)^i.

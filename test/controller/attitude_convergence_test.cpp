@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/attitude_controller.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
@@ -10,8 +11,7 @@
 namespace aerobull::controller {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = kDegToRad;
 constexpr double kControlDt_s = 0.004;  // the paper's 250 Hz loop, zero-order hold
 constexpr int kSubsteps = 4;            // 1 ms integration steps
 constexpr double kFinalErrorBound_deg = 0.5;

@@ -1,5 +1,6 @@
 // Frame and quaternion conventions: round trips through the one conversion file.
 #include "aerobull/controller/frames.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,6 @@ namespace aerobull::controller {
 namespace {
 
 using test::kAlgebraTol;
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(Frames, IdentityQuaternionIsIdentityRotation) {
   const double q[4] = {1.0, 0.0, 0.0, 0.0};

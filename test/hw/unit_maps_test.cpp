@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "aerobull/hw/angles.hpp"
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/hw/plate_servo_map.hpp"
 #include "aerobull/hw/px4_motor_map.hpp"
 #include "aerobull/hw/tilt_servo_map.hpp"
@@ -14,7 +14,8 @@
 namespace aerobull::hw {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
+using controller::kPi;
+constexpr double kDeg = controller::kDegToRad;
 
 template <class F>
 std::string messageOf(F&& f) {

@@ -10,7 +10,7 @@ aerobull_add_test(NAME render_unit_test
 
 aerobull_add_test(NAME render_image_test
   SOURCES offscreen_renderer_test.cpp render_test_support.cpp
-  LIBS aerobull::render
+  LIBS aerobull::render aerobull::angles
   LABELS fast)
 
 aerobull_add_test(NAME render_video_test

@@ -2,6 +2,7 @@
 // the camera says it is, changes while the body moves, and the renderer refuses what it cannot
 // render in full.
 #include "aerobull/render/offscreen_renderer.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ using test::kSliderGroup;
 
 constexpr int kWidth = 640;
 constexpr int kHeight = 360;
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 
 // Luma variance [grey levels^2] above which a frame counts as "not blank". A blank frame (one
 // clear colour) has variance exactly 0: llvmpipe is deterministic and nothing dithers. The

@@ -1,4 +1,5 @@
 #include "aerobull/scenarios/metrics.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ std::vector<Sample> samples(double amplitude_N, bool contact) {
   for (int k = 0; k < 2500; ++k) {
     Sample s;
     s.time_s = k * 0.004;
-    s.force_N = 13.0 + amplitude_N * std::sin(2 * 3.14159265 * 2.0 * s.time_s);
+    s.force_N = 13.0 + amplitude_N * std::sin(2 * controller::kPi * 2.0 * s.time_s);
     s.contact = contact;
     s.rotor_ratio = {0.4, 0.4, 0.7, 0.7, 0.7, 0.4, 0.4, 0.7};
     v.push_back(s);

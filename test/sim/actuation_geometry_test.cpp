@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "aerobull/controller/allocation.hpp"
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/sim/model_loader.hpp"
@@ -15,8 +16,8 @@
 namespace aerobull::sim {
 namespace {
 
+using controller::kDegToRad;
 using test::kGeometryTolerance;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct Pose {
   double tilt_deg;

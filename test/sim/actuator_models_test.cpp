@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/motor_model.hpp"
 #include "aerobull/sim/servo_model.hpp"
@@ -15,7 +16,7 @@ using controller::kNumRotors;
 using controller::RotorArray;
 
 constexpr double kDt_s = 0.001;
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 // The lag is discretised exactly: after n steps the response is 1 - exp(-n dt / tau) to
 // round-off of n multiplications.
 constexpr double kExactDiscretisationTolerance = 1e-9;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "closed_loop_support.hpp"
 
@@ -18,8 +19,8 @@ using test::ClosedLoop;
 using test::ReducedLoop;
 using test::rotationAngle_rad;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
+using controller::kPi;
+using controller::kRadToDeg;
 
 // ---- budgets ----------------------------------------------------------------------------
 /// Hover (issue 3): 10 s within 1 cm and 0.5 deg with motor lag on.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
 #include "aerobull/sim/model_loader.hpp"
@@ -15,7 +16,7 @@ namespace aerobull::sim {
 namespace {
 
 using namespace test;
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 
 struct Fixture {
   ModelPtr m = loadModel(vehicleModelPath());

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/model_names.hpp"
@@ -15,8 +16,8 @@
 namespace aerobull::sim {
 namespace {
 
+using controller::kPi;
 using test::kGeometryTolerance;
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(Model, VehicleAndSceneLoadWithoutWarnings) {
   // loadModel throws on any compiler message or MuJoCo warning

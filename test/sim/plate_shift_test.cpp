@@ -8,13 +8,15 @@
 
 #include "closed_loop_support.hpp"
 
+#include "aerobull/controller/angles.hpp"
+
 namespace aerobull::sim {
 namespace {
 
 using test::ClosedLoop;
 using test::rotationAngle_rad;
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+using controller::kRadToDeg;
 /// Issue 3: attitude within 2 deg while the plate moves.
 constexpr double kAttitudeBudget_deg = 2.0;
 /// The plate must arrive: the screw drive tracks its goal to micrometres (plant test).

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "aerobull/controller/angles.hpp"
+
 namespace aerobull::model_tools::generator {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 
 /// Unit u perpendicular to the unit axis a, and v = a x u, so that (u, v, a) is right-handed.
 void perpendicularPair(const Eigen::Vector3d& a, Eigen::Vector3d& u, Eigen::Vector3d& v) {

@@ -1,4 +1,5 @@
 #include "aerobull/scenarios/sitl/plant_stepper.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,7 @@
 namespace aerobull::scenarios::sitl {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+using controller::kRadToDeg;
 
 bool finite(const controller::State& s) {
   return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.R_WB.allFinite() && s.w_B.allFinite() &&

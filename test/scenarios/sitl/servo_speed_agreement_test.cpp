@@ -3,6 +3,7 @@
 // This test, which links both, keeps them equal: the plant flies the servos SITL emulates.
 #include <gtest/gtest.h>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/hw/ax12a.hpp"
 #include "aerobull/hw/plate_servo_map.hpp"
 #include "aerobull/hw/tilt_servo_map.hpp"
@@ -12,7 +13,7 @@
 namespace aerobull {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 constexpr double kSecondsPerMinute = 60.0;
 // both sides compute the same product of the same constants: only round-off may differ
 constexpr double kRelTol = 1e-12;

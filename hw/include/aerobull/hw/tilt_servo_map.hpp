@@ -2,7 +2,7 @@
 // the carbon tube carrying rotors 3, 4, 5, 8 (paper, "Propulsion System").
 #pragma once
 
-#include "aerobull/hw/angles.hpp"
+#include "aerobull/controller/angles.hpp"
 
 namespace aerobull::hw {
 
@@ -17,8 +17,8 @@ struct TiltServoMapParams {
   /// +1 when increasing ticks tilt alpha positive (about +y_B), -1 when the gears reverse it.
   int direction = 1;
   /// Allowed tilt range [rad]: the paper's alpha in [-90, 90] deg.
-  double tilt_min_rad = -0.5 * kPi;
-  double tilt_max_rad = 0.5 * kPi;
+  double tilt_min_rad = -0.5 * controller::kPi;
+  double tilt_max_rad = 0.5 * controller::kPi;
 };
 
 /// Throws std::invalid_argument (naming the field and the allowed range) when the parameters

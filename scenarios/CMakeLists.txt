@@ -14,11 +14,12 @@ add_library(aerobull_scenario_core
 )
 add_library(aerobull::scenario_core ALIAS aerobull_scenario_core)
 target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller
+target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json aerobull_warnings)
 
 if(TARGET aerobull_sim)
-  add_library(aerobull_runner src/runner.cpp src/progress.cpp)
+  add_library(aerobull_runner src/runner.cpp src/scenario_plant.cpp src/sample_recorder.cpp
+              src/failure_monitor.cpp src/progress.cpp)
   add_library(aerobull::runner ALIAS aerobull_runner)
   target_include_directories(aerobull_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(aerobull_runner PUBLIC aerobull::scenario_core aerobull::sim

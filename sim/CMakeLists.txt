@@ -14,6 +14,13 @@ endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
 
+# The plant's plain option types (sim/wall_pose.hpp, sim/model_options.hpp: no MuJoCo), for the
+# scenario schema, which holds them without linking the simulator.
+add_library(aerobull_plant_options INTERFACE)
+add_library(aerobull::plant_options ALIAS aerobull_plant_options)
+target_include_directories(aerobull_plant_options INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+
 add_library(aerobull_sim
   src/mujoco_error.cpp
   src/model_loader.cpp
@@ -21,6 +28,7 @@ add_library(aerobull_sim
   src/servo_model.cpp
   src/estimator_model.cpp
   src/contact_sensor.cpp
+  src/apply_model_options.cpp
   src/plant.cpp
 )
 add_library(aerobull::sim ALIAS aerobull_sim)

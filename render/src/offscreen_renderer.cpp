@@ -160,7 +160,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   }
 }
 
-void OffscreenRenderer::render(const mjModel* m, mjData* d, const Overlay* overlay, Image& out) {
+void OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay* overlay,
+                               Image& out) {
   if (!(shapeOf(m) == shape_)) {
     throw RenderError(
         "renderer: model structure differs from the one the renderer was created for "
@@ -172,7 +173,9 @@ void OffscreenRenderer::render(const mjModel* m, mjData* d, const Overlay* overl
   if (tracked_body_ >= 0) {
     mju_copy3(camera_.lookat, d->xpos + 3 * static_cast<std::ptrdiff_t>(tracked_body_));
   }
-  mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  // MuJoCo 2.2 declares mjv_updateScene's data non-const but only reads it (geoms, lights and
+  // cameras from the kinematics mj_forward/mj_step computed): renderers never change a run
+  mjv_updateScene(m, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (settings_.rotor_thrust) {
     addThrustArrows(m, d, settings_.thrust, &scene_);
   }
@@ -203,7 +206,7 @@ void OffscreenRenderer::render(const mjModel* m, mjData* d, const Overlay* overl
   }
 }
 
-Image OffscreenRenderer::render(const mjModel* m, mjData* d, const Overlay* overlay) {
+Image OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay* overlay) {
   Image image;
   render(m, d, overlay, image);
   return image;

@@ -29,7 +29,7 @@ VideoRecorder::VideoRecorder(const mjModel* m, VideoSettings settings)
   frame_.resize(settings_.render.width, settings_.render.height);
 }
 
-int VideoRecorder::onStep(const mjModel* m, mjData* d, const Overlay& overlay) {
+int VideoRecorder::onStep(const mjModel* m, const mjData* d, const Overlay& overlay) {
   const int due = clock_.advance(d->time);
   if (due == 0) {
     return 0;

@@ -36,11 +36,12 @@ int renderCommand(const Paths& paths, const std::string& arg, double at_s, const
   bool written = false;
   scenarios::RunOptions options;
   options.stop_after_s = at_s;
-  options.observer = [&](sim::Plant& plant, const scenarios::Sample& s, const std::string& phase) {
+  options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
+                         const std::string& phase) {
     if (written || s.time_s + 1e-9 < at_s) return;
     const render::Overlay overlay =
         render::makeScenarioOverlay(phase, s.delta_p_m, s.plate_m, s.force_N);
-    render::renderStillToPng(plant.model(), plant.mutableData(), settings, png, &overlay);
+    render::renderStillToPng(plant.model(), plant.data(), settings, png, &overlay);
     written = true;
   };
   scenarios::runScenario(scenario, options);

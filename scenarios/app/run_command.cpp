@@ -99,7 +99,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
 #ifdef AEROBULL_WITH_RENDER
   std::unique_ptr<render::VideoRecorder> video;
   if (!args.video.empty()) {
-    options.observer = [&](sim::Plant& plant, const scenarios::Sample& s,
+    options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
                            const std::string& phase) {
       if (!video) {
         render::VideoSettings vs;
@@ -113,7 +113,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
         vs.render.camera = render::parseCameraSpec(args.camera);
         video = std::make_unique<render::VideoRecorder>(plant.model(), vs);
       }
-      video->onStep(plant.model(), plant.mutableData(),
+      video->onStep(plant.model(), plant.data(),
                     render::makeScenarioOverlay(phase, s.delta_p_m, s.plate_m, s.force_N));
     };
   }

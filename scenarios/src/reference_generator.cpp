@@ -4,7 +4,7 @@
 
 namespace aerobull::scenarios {
 
-Eigen::Vector3d pushDirection_W(const WallPose& wall) {
+Eigen::Vector3d pushDirection_W(const sim::WallPose& wall) {
   return {std::cos(wall.inclination_rad), 0.0, -std::sin(wall.inclination_rad)};
 }
 

@@ -30,6 +30,8 @@ constexpr double kGainMax = 1000.0;
 constexpr double kLatencyMax_s = 0.1;
 constexpr double kFrictionMax = 3.0;
 constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
+// 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
+constexpr double kEeDampingMax_N_s_m = 1e4;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -177,14 +179,17 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   if (!r.isMap(n, "plant")) return;
   r.checkKeys(n, "plant",
               {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s",
-               "ee_friction", "ee_stiffness_N_m"});
+               "ee_friction", "ee_stiffness_N_m", "ee_damping_N_s_m"});
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");
   p.estimator_noise = r.boolean(n, "plant", "estimator_noise");
   p.estimator_latency_s = r.number(n, "plant", "estimator_latency_s", 0.0, kLatencyMax_s, false);
-  p.ee_friction = r.number(n, "plant", "ee_friction", 0.0, kFrictionMax, false);
-  p.ee_stiffness_N_m =
+  // the model options: applied to the MJCF by sim::applyModelOptions (sim/model_options.hpp)
+  p.model.ee_friction = r.number(n, "plant", "ee_friction", 0.0, kFrictionMax, false);
+  p.model.ee_stiffness_N_m =
       r.number(n, "plant", "ee_stiffness_N_m", kEeStiffnessMin_N_m, kEeStiffnessMax_N_m, false);
+  p.model.ee_damping_N_s_m =
+      r.number(n, "plant", "ee_damping_N_s_m", 0.0, kEeDampingMax_N_s_m, false);
 }
 
 Eigen::Vector3d positionLow() { return {-kHorizontalMax_m, -kHorizontalMax_m, kHeightMin_m}; }

@@ -9,6 +9,7 @@
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/sim/model_names.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
+#include "apply_model_options.hpp"
 
 namespace aerobull::sim {
 namespace {
@@ -67,6 +68,17 @@ Plant::Plant(ModelPtr model, const PlantConfig& config)
       model_(std::move(model)),
       data_(makeData(model_.get())),
       contact_sensor_(model_.get()) {
+  // the scene file's wall pose, then the configuration's changes to the model
+  if (contact_sensor_.hasWall()) {
+    const int wall = contact_sensor_.wallBody();
+    const Eigen::Matrix3d R_WS = controller::rotationFromWxyz(model_->body_quat + 4 * wall);
+    wall_pose_.distance_m = model_->body_pos[3 * wall];
+    wall_pose_.pivot_height_m = model_->body_pos[3 * wall + 2];
+    wall_pose_.inclination_rad = std::atan2(R_WS(0, 2), R_WS(0, 0));
+  }
+  applyModelOptions(model_.get(), contact_sensor_.hasWall() ? contact_sensor_.wallBody() : -1,
+                    config_.model);
+  if (config_.model.wall) wall_pose_ = *config_.model.wall;
   checkModel();
   const double dt = model_->opt.timestep;
   const double omega_max = config_.vehicle.maxRotorSpeed_rad_s();
@@ -79,15 +91,6 @@ Plant::Plant(ModelPtr model, const PlantConfig& config)
   plate_servo_.configure(config_.plate_servo, model_->jnt_range[2 * shift_joint],
                          model_->jnt_range[2 * shift_joint + 1]);
   estimator_.configure(config_.estimator, dt);
-
-  // the wall pose as the scene file has it
-  if (contact_sensor_.hasWall()) {
-    const int wall = contact_sensor_.wallBody();
-    const Eigen::Matrix3d R_WS = controller::rotationFromWxyz(model_->body_quat + 4 * wall);
-    wall_pose_.distance_m = model_->body_pos[3 * wall];
-    wall_pose_.pivot_height_m = model_->body_pos[3 * wall + 2];
-    wall_pose_.inclination_rad = std::atan2(R_WS(0, 2), R_WS(0, 0));
-  }
   reset();
 }
 
@@ -113,6 +116,7 @@ void Plant::checkModel() {
   shift_dof_ = m->jnt_dofadr[shift];
   ee_qpos_ = m->jnt_qposadr[ee];
   ee_dof_ = m->jnt_dofadr[ee];
+  ee_tip_geom_ = mj_name2id(m, mjOBJ_GEOM, names::kEeTipGeom);  // optional: eeReach_m() needs it
 
   // rotor actuators: site transmission, thrust along the site z, drag torque (-1)^i k_b/k_t
   const controller::RotorParams& rotor = config_.vehicle.rotor;
@@ -276,20 +280,29 @@ double Plant::rotorThrust_N(int rotor_1based) const {
 
 double Plant::eeCompression_m() const { return -data_->qpos[ee_qpos_]; }
 
+double Plant::eeReach_m() const {
+  if (ee_tip_geom_ < 0) throw SimulationError("model has no geom 'ee_tip'");
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const Eigen::Map<const Eigen::Vector3d> tip_W(d->geom_xpos + 3 * ee_tip_geom_);
+  const Eigen::Map<const Eigen::Vector3d> base_W(d->xpos + 3 * base_body_);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat +
+                                                                            9 * base_body_);
+  // the tip is a sphere: its foremost point is one radius ahead of its centre
+  return (R_WB.transpose() * (tip_W - base_W)).x() + m->geom_size[3 * ee_tip_geom_];
+}
+
+std::vector<unsigned char> Plant::modelBytes() const {
+  const mjModel* m = model_.get();
+  const int size = mj_sizeModel(m);
+  std::vector<unsigned char> buffer(static_cast<std::size_t>(size));
+  mj_saveModel(m, nullptr, buffer.data(), size);
+  return buffer;
+}
+
 void Plant::setWallPose(const WallPose& pose) {
-  if (!contact_sensor_.hasWall()) throw SimulationError("the scene has no geom 'wall'");
-  if (!std::isfinite(pose.distance_m) || !std::isfinite(pose.inclination_rad) ||
-      !std::isfinite(pose.pivot_height_m)) {
-    throw std::invalid_argument("Plant::setWallPose: pose must be finite");
-  }
   mjModel* m = model_.get();
-  const int wall = contact_sensor_.wallBody();
-  m->body_pos[3 * wall] = pose.distance_m;
-  m->body_pos[3 * wall + 1] = 0.0;
-  m->body_pos[3 * wall + 2] = pose.pivot_height_m;
-  const Eigen::Matrix3d R_WS =
-      Eigen::AngleAxisd(pose.inclination_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  controller::rotationToWxyz(R_WS, m->body_quat + 4 * wall);
+  applyWallPose(m, contact_sensor_.hasWall() ? contact_sensor_.wallBody() : -1, pose);
   wall_pose_ = pose;
   mj_forward(m, data_.get());
   throwIfMujocoWarning(data_.get(), "Plant::setWallPose");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../sim/plant_test_access.hpp"
 #include "aerobull/controller/controller.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/plant.hpp"
@@ -56,7 +57,7 @@ void BM_MujocoStepContact(benchmark::State& state) {
   controller::Reference ref;
   pressOnWall(plant, ctl, ref);
   // the same contact state stepped by MuJoCo alone, ctrl frozen
-  for (auto _ : state) mj_step(plant.model(), plant.mutableData());
+  for (auto _ : state) mj_step(plant.model(), PlantTestAccess::data(plant));
   setCounters(state, 1.0, plant.physicsStep_s());
 }
 BENCHMARK(BM_MujocoStepContact);

@@ -14,6 +14,7 @@
 #include "aerobull/sim/model_names.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 #include "aerobull/sim/plant.hpp"
+#include "plant_test_access.hpp"
 #include "sim_test_support.hpp"
 
 // ---- allocation counter for the no-heap test ---------------------------------------------
@@ -215,7 +216,7 @@ TEST(Plant, CrashIntoTheWallIsReported) {
 
 TEST(Plant, MujocoWarningFailsTheStep) {
   Plant plant(defaultScenePath());
-  plant.mutableData()->qvel[0] = std::numeric_limits<double>::quiet_NaN();
+  PlantTestAccess::data(plant)->qvel[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(plant.step(hoverCommand(plant)), SimulationError);
   // reset makes it usable again
   plant.reset();

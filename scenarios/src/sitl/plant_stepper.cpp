@@ -9,16 +9,7 @@
 #include "aerobull/sim/mujoco_error.hpp"
 
 namespace aerobull::scenarios::sitl {
-namespace {
-
 using controller::kRadToDeg;
-
-bool finite(const controller::State& s) {
-  return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.R_WB.allFinite() && s.w_B.allFinite() &&
-         std::isfinite(s.plate_position_m) && std::isfinite(s.tilt_rad);
-}
-
-}  // namespace
 
 PlantStepper::PlantStepper(sim::Plant& plant, const PlantMotorPublisher& motors,
                            EmulatedServoShafts& shafts, ScenarioReference& reference,
@@ -31,13 +22,11 @@ PlantStepper::PlantStepper(sim::Plant& plant, const PlantMotorPublisher& motors,
       scenario_(scenario),
       params_(params),
       stop_(std::move(stop)),
+      monitor_(params.failure),
       plate_target_m_(scenario.initial.plate_m) {}
 
 void PlantStepper::fail(Failure failure, const std::string& detail) {
-  if (failure_ != Failure::kNone) return;
-  failure_ = failure;
-  failure_detail_ = detail;
-  if (stop_) stop_();
+  if (monitor_.fail(failure, detail) && stop_) stop_();
 }
 
 void PlantStepper::stepOnce() {
@@ -50,7 +39,7 @@ void PlantStepper::stepOnce() {
 
 void PlantStepper::onCycle(const hw::CycleRecord& record,
                            const controller::Diagnostics& diagnostics) {
-  if (failure_ != Failure::kNone) return;
+  if (monitor_.failure() != Failure::kNone) return;
   // catch up with the loop's clock: one step per cycle, more after skipped deadlines
   const double period_s = plant_.controlPeriod_s();
   const long behind = std::lround((record.time_s - plant_.time_s()) / period_s);
@@ -69,30 +58,20 @@ void PlantStepper::onCycle(const hw::CycleRecord& record,
     fail(Failure::kNanState, error.what());
     return;
   }
-  measure(record, diagnostics);
+  measure(record, diagnostics, steps);
 }
 
 void PlantStepper::measure(const hw::CycleRecord& record,
-                           const controller::Diagnostics& diagnostics) {
+                           const controller::Diagnostics& diagnostics, long steps) {
   const controller::State truth = plant_.trueState();
-  if (!finite(truth)) {
-    fail(Failure::kNanState, "non-finite state at t = " + std::to_string(record.time_s) + " s");
-    return;
-  }
-  const Eigen::Vector3d rpy = controller::rollPitchYawFromRotation(truth.R_WB);
-  if (std::max(std::abs(rpy.x()), std::abs(rpy.y())) * kRadToDeg > params_.failure.flip_deg) {
-    fail(Failure::kFlip, "roll " + std::to_string(rpy.x() * kRadToDeg) + " deg, pitch " +
-                             std::to_string(rpy.y() * kRadToDeg) +
-                             " deg at t = " + std::to_string(record.time_s) + " s");
-    return;
-  }
-  if (plant_.crashed()) {
-    fail(Failure::kCrash, "a vehicle part other than the EE touched the wall at t = " +
-                              std::to_string(record.time_s) + " s");
+  // no contact-loss check: a wall-clock flight has no phase window to judge it in
+  const double stepped_s = static_cast<double>(steps) * plant_.controlPeriod_s();
+  if (monitor_.check(plant_, truth, record.time_s, stepped_s, false) != Failure::kNone) {
+    if (stop_) stop_();
     return;
   }
   // the push setpoints hang on the first touch, as in the runner
-  if (plant_.eeContact().normal_force_N > params_.failure.contact_latch_N) {
+  if (monitor_.touches(plant_.eeContact())) {
     reference_.onContact(plant_.state().p_WB_W);
   }
 
@@ -123,8 +102,8 @@ void PlantStepper::measure(const hw::CycleRecord& record,
 }
 
 void PlantStepper::report(SitlResult& result) const {
-  result.failure = failure_;
-  result.failure_detail = failure_detail_;
+  result.failure = monitor_.failure();
+  result.failure_detail = monitor_.detail();
   result.max_position_error_m = max_position_error_m_;
   result.max_attitude_error_deg = max_attitude_error_rad_ * kRadToDeg;
   result.plate_target_m = plate_target_m_;

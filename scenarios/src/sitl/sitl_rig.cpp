@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "aerobull/controller/frames.hpp"
-#include "aerobull/scenarios/runner.hpp"
+#include "aerobull/scenarios/scenario_plant.hpp"
 
 namespace aerobull::scenarios::sitl {
 
@@ -97,7 +97,8 @@ SitlRig::SitlRig(const Scenario& scenario, const SitlOptions& options)
   motor_sink_ = std::make_unique<hw::Px4MotorSink>(*motor_publisher_, hardware_.motors);
 
   pose_ = std::make_unique<PlantPoseSource>(*plant_);
-  reference_ = std::make_unique<ScenarioReference>(scenario, eeReach_m(*plant_), options.reference);
+  reference_ =
+      std::make_unique<ScenarioReference>(scenario, plant_->eeReach_m(), options.reference);
   shafts_ = std::make_unique<EmulatedServoShafts>(*tilt_emulator_, hardware_.tilt_map,
                                                   *plate_emulator_, hardware_.plate_map);
   stepper_ =

@@ -98,6 +98,7 @@ const std::vector<ParameterSpec>& specs() {
        }},
       {"ee_friction", Kind::kNumber, section("plant", "ee_friction")},
       {"ee_stiffness_N_m", Kind::kNumber, section("plant", "ee_stiffness_N_m")},
+      {"ee_damping_N_s_m", Kind::kNumber, section("plant", "ee_damping_N_s_m")},
       {"K_x_N_m", Kind::kNumber, gainAxis("K_N_m", &controller::ControlGains::K_N_m)},
       {"D_x_N_s_m", Kind::kNumber, gainAxis("D_N_s_m", &controller::ControlGains::D_N_s_m)},
       {"K_N_m", Kind::kVector3, section("controller", "K_N_m")},

@@ -47,8 +47,8 @@ TEST(Grid, ProductThenListInOrderWithParametersApplied) {
     EXPECT_DOUBLE_EQ(p.scenario.initial.plate_m, l[i]);
     for (const Phase& ph : p.scenario.phases) EXPECT_DOUBLE_EQ(ph.plate_m, l[i]);
   }
-  EXPECT_FALSE(g.points[0].scenario.plant.ee_friction.has_value());
-  EXPECT_DOUBLE_EQ(*g.points[4].scenario.plant.ee_friction, 0.5);
+  EXPECT_FALSE(g.points[0].scenario.plant.model.ee_friction.has_value());
+  EXPECT_DOUBLE_EQ(*g.points[4].scenario.plant.model.ee_friction, 0.5);
   // seeds: from the grid seed and the index, unless the point gives one
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(g.points[static_cast<std::size_t>(i)].seed, pointSeed(11, i));

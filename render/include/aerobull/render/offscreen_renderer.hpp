@@ -68,10 +68,10 @@ class OffscreenRenderer {
   /// with the optional text panel into `out` (resized to width x height, rows top-down).
   /// Allocates nothing once `out` has its size.
   /// @throws RenderError on a model of another structure or an OpenGL error.
-  void render(const mjModel* m, mjData* d, const Overlay* overlay, Image& out);
+  void render(const mjModel* m, const mjData* d, const Overlay* overlay, Image& out);
 
   /// As above, returning a new image.
-  Image render(const mjModel* m, mjData* d, const Overlay* overlay = nullptr);
+  Image render(const mjModel* m, const mjData* d, const Overlay* overlay = nullptr);
 
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }

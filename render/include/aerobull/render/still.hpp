@@ -14,12 +14,12 @@ namespace aerobull::render {
 /// Renders the state in `d` once (a fresh OSMesa context; ~0.1-0.3 s of setup).
 /// @param overlay text panel, or nullptr for none.
 /// @throws RenderError as OffscreenRenderer.
-Image renderStill(const mjModel* m, mjData* d, const RenderSettings& settings,
+Image renderStill(const mjModel* m, const mjData* d, const RenderSettings& settings,
                   const Overlay* overlay = nullptr);
 
 /// Renders the state in `d` once and writes it to `png_path` (atomically, see writePng).
 /// @throws RenderError as OffscreenRenderer and writePng.
-void renderStillToPng(const mjModel* m, mjData* d, const RenderSettings& settings,
+void renderStillToPng(const mjModel* m, const mjData* d, const RenderSettings& settings,
                       const std::string& png_path, const Overlay* overlay = nullptr);
 
 }  // namespace aerobull::render

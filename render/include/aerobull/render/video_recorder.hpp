@@ -50,7 +50,7 @@ class VideoRecorder {
   /// plays at the simulation's speed whatever the step. Cheap when no frame is due.
   /// @return frames emitted by this call (usually 0 or 1).
   /// @throws RenderError when rendering or encoding failed (e.g. ffmpeg died).
-  int onStep(const mjModel* m, mjData* d, const Overlay& overlay);
+  int onStep(const mjModel* m, const mjData* d, const Overlay& overlay);
 
   /// Flushes and closes the video (see VideoEncoder::finish).
   /// @throws RenderError when encoding failed; no partial video is left.

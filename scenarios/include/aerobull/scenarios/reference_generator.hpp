@@ -11,7 +11,7 @@ namespace aerobull::scenarios {
 
 /// Unit vector from the vehicle into the wall (the push direction), for a wall inclined by
 /// inclination_rad about world y (> 0: the top leans away): [cos, 0, -sin].
-Eigen::Vector3d pushDirection_W(const WallPose& wall);
+Eigen::Vector3d pushDirection_W(const sim::WallPose& wall);
 
 class ReferenceGenerator {
  public:

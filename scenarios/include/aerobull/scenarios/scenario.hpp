@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "aerobull/controller/parameters.hpp"
+#include "aerobull/sim/model_options.hpp"
+#include "aerobull/sim/wall_pose.hpp"
 
 namespace aerobull::scenarios {
 
@@ -34,22 +36,17 @@ struct Phase {
   bool isPush() const { return delta_p_m.has_value(); }
 };
 
-/// The work surface, as sim::WallPose and models/scenes/pushing.xml define it: a plane through
-/// (distance_m, 0, pivot_height_m) whose normal into the wall is Ry(inclination) e1.
-struct WallPose {
-  double distance_m = 1.5;       ///< world x of the surface at the pivot height [m]
-  double inclination_rad = 0.0;  ///< about world y; 0 vertical, > 0 the top leans away [rad]
-  double pivot_height_m = 1.0;   ///< height of the pivot line [m]
-};
-
-/// Plant options a scenario may override (defaults documented in models/MODEL_CARD.md).
+/// Plant options a scenario may override (defaults documented in models/MODEL_CARD.md); unset
+/// keeps the plant's default. plantConfigFor() (scenarios/scenario_plant.hpp) turns them into a
+/// sim::PlantConfig.
 struct PlantOverrides {
   std::optional<bool> motor_lag;
   std::optional<bool> servo_rate_limits;
   std::optional<bool> estimator_noise;
   std::optional<double> estimator_latency_s;
-  std::optional<double> ee_friction;
-  std::optional<double> ee_stiffness_N_m;
+  /// The options that change the compiled MJCF (EE friction, stiffness, damping), as sim/
+  /// applies them; its `wall` stays unset here, Scenario::wall is the one wall pose.
+  sim::ModelOptions model;
 };
 
 struct InitialState {
@@ -73,7 +70,7 @@ struct Scenario {
   std::string source_path;  ///< the YAML file it came from
   std::string scene_path;   ///< MJCF scene, resolved to an existing file
   std::uint64_t seed = 1;
-  WallPose wall;
+  sim::WallPose wall;  ///< the work surface (the scene's defaults unless the file sets it)
   InitialState initial;
   controller::ControllerParams controller;  ///< paper defaults with the file's overrides
   PlantOverrides plant;

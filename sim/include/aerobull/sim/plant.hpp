@@ -1,6 +1,6 @@
 // The simulated AEROBULL: a MuJoCo scene driven by the same ActuatorCommand the hardware takes
-// and returning the same State the pose estimate gives (../shared/STYLE.md, "the simulated
-// device speaks the real device's language").
+// and returning the same State the pose estimate gives (the hardware side is hw/, which takes
+// the same controller::ActuatorCommand).
 //
 // One control period (250 Hz, paper) = N physics steps (the model's timestep, 1 ms) of
 // zero-order hold: in each, the motor lag advances, thrust k_t Omega^2 (and drag
@@ -16,14 +16,17 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/controller/types.hpp"
 #include "aerobull/sim/contact_sensor.hpp"
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/model_loader.hpp"
+#include "aerobull/sim/model_options.hpp"
 #include "aerobull/sim/motor_model.hpp"
 #include "aerobull/sim/servo_model.hpp"
+#include "aerobull/sim/wall_pose.hpp"
 
 namespace aerobull::sim {
 
@@ -40,6 +43,9 @@ struct PlantConfig {
   ServoParams tilt_servo = tiltServoDefaults();
   ServoParams plate_servo = plateServoDefaults();
   EstimatorParams estimator;
+  /// Changes to the compiled MJCF (wall pose, EE friction, stiffness, damping), applied once
+  /// when the plant is built (sim/model_options.hpp).
+  ModelOptions model;
 };
 
 /// Initial condition of a run. Velocities of the joints are zero.
@@ -58,18 +64,11 @@ struct InitialState {
                                               controller::kNoCommand, controller::kNoCommand};
 };
 
-/// Pose of the work surface (models/scenes/pushing.xml, frame S): the surface passes through
-/// (distance_m, 0, pivot_height_m) in W with inward normal x_S = Ry(inclination) e1.
-struct WallPose {
-  double distance_m = 1.5;       ///< x_W of the surface at the pivot [m]
-  double inclination_rad = 0.0;  ///< about y_W; > 0: the surface faces upward [rad]
-  double pivot_height_m = 1.0;   ///< z_W of the pivot line [m]
-};
-
 class Plant {
  public:
-  /// Loads `scene_path` (throws ModelLoadError, one line naming the file) and checks the model
-  /// against `config` (names of ../shared/DESIGN.md, rotor gears = +-k_b/k_t, thrust range
+  /// Loads `scene_path` (throws ModelLoadError, one line naming the file), applies
+  /// config.model (applyModelOptions) and checks the model against `config` (the names of
+  /// sim/model_names.hpp, rotor gears = +-k_b/k_t, thrust range
   /// >= k_t Omega_max^2, control period a whole number of steps; throws SimulationError).
   /// Then reset() with the default InitialState.
   explicit Plant(const std::string& scene_path, const PlantConfig& config = {});
@@ -127,6 +126,9 @@ class Plant {
   double plateGoal_m() const { return plate_servo_.goal(); }
   /// EE spring compression [m] (>= 0 when pressed in).
   double eeCompression_m() const;
+  /// Distance from O_B to the foremost point of the EE tip along x_B, in the current
+  /// configuration (at rest after reset(): the EE reach the push setpoints use) [m].
+  double eeReach_m() const;
 
   /// Moves the work surface (mjModel body_pos / body_quat, then mj_forward). Throws
   /// SimulationError if the scene has no wall.
@@ -138,13 +140,16 @@ class Plant {
   double totalMass_kg() const { return total_mass_kg_; }
   const PlantConfig& config() const { return config_; }
 
-  /// For renderers and tools. Changing the model or data directly is the caller's business.
+  /// For renderers and read-only tools; every change to the model goes through PlantConfig.
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
-  mjModel* mutableModel() { return model_.get(); }
-  mjData* mutableData() { return data_.get(); }
+  /// The compiled model as MJB bytes (mj_saveModel), e.g. for a hash of what ran.
+  std::vector<unsigned char> modelBytes() const;
 
  private:
+  /// Tests only (test/sim/plant_test_access.hpp): write access to mjData, e.g. to inject a NaN.
+  friend struct PlantTestAccess;
+
   void checkModel();
   void applyControls();
 
@@ -163,6 +168,7 @@ class Plant {
   int tilt_qpos_ = -1, tilt_dof_ = -1;
   int shift_qpos_ = -1, shift_dof_ = -1;
   int ee_qpos_ = -1, ee_dof_ = -1;
+  int ee_tip_geom_ = -1;
   int rotor_actuator_[controller::kNumRotors] = {};
   int tilt_actuator_ = -1, shift_actuator_ = -1;
   double tilt_kv_over_kp_s_ = 0.0;   ///< servo velocity feed-forward factor [s]

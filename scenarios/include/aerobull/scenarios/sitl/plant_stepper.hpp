@@ -6,7 +6,8 @@
 #include <functional>
 
 #include "aerobull/hw/control_loop.hpp"
-#include "aerobull/scenarios/runner.hpp"
+#include "aerobull/scenarios/failure_monitor.hpp"
+#include "aerobull/scenarios/scenario.hpp"
 #include "aerobull/scenarios/sitl/emulated_servo_shafts.hpp"
 #include "aerobull/scenarios/sitl/plant_motor_publisher.hpp"
 #include "aerobull/scenarios/sitl/scenario_reference.hpp"
@@ -42,7 +43,8 @@ class PlantStepper final : public hw::CycleObserver {
  private:
   void stepOnce();
   void fail(Failure failure, const std::string& detail);
-  void measure(const hw::CycleRecord& record, const controller::Diagnostics& diagnostics);
+  void measure(const hw::CycleRecord& record, const controller::Diagnostics& diagnostics,
+               long steps);
 
   sim::Plant& plant_;
   const PlantMotorPublisher& motors_;
@@ -53,8 +55,7 @@ class PlantStepper final : public hw::CycleObserver {
   std::function<void()> stop_;
   controller::ActuatorCommand applied_;
 
-  Failure failure_ = Failure::kNone;
-  std::string failure_detail_;
+  FailureMonitor monitor_;
   double max_position_error_m_ = 0.0;
   double max_attitude_error_rad_ = 0.0;
   double plate_target_m_ = 0.0;

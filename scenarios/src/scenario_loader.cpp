@@ -1,4 +1,5 @@
 #include "aerobull/scenarios/scenario_loader.hpp"
+#include "aerobull/controller/angles.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -20,7 +21,7 @@ namespace aerobull::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using controller::kDegToRad;
 
 // physical ranges of the fields; the reasons are in the README's scenario reference
 constexpr double kMaxDuration_s = 3600.0;
@@ -33,6 +34,8 @@ constexpr double kGainMax = 1000.0;
 constexpr double kLatencyMax_s = 0.1;
 constexpr double kFrictionMax = 3.0;
 constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
+// 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
+constexpr double kEeDampingMax_N_s_m = 1e4;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -178,25 +181,28 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
 
 void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   if (!r.isMap(n, "plant")) return;
-  r.checkKeys(
-      n, "plant",
-      {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s", "ee_friction",
-       "ee_stiffness_N_m", "ee_tip_height_m", "hinge_height_m", "back_thrust_offset_m",
-       "tilt_drive", "tilt_backlash_deg", "tilt_compliance_margin_deg", "tilt_stiffness_Nm_per_rad",
-       "mocap_velocity", "mocap_rate_Hz", "velocity_cutoff_Hz", "rotor_hover_speed_ratio"});
+  r.checkKeys(n, "plant",
+              {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s",
+               "ee_friction", "ee_stiffness_N_m", "ee_damping_N_s_m", "ee_tip_height_m",
+               "hinge_height_m", "back_thrust_offset_m", "tilt_drive", "tilt_backlash_deg",
+               "tilt_compliance_margin_deg", "tilt_stiffness_Nm_per_rad", "mocap_velocity",
+               "mocap_rate_Hz", "velocity_cutoff_Hz", "rotor_hover_speed_ratio"});
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");
   p.estimator_noise = r.boolean(n, "plant", "estimator_noise");
   p.estimator_latency_s = r.number(n, "plant", "estimator_latency_s", 0.0, kLatencyMax_s, false);
-  p.ee_friction = r.number(n, "plant", "ee_friction", 0.0, kFrictionMax, false);
-  p.ee_stiffness_N_m =
+  // the model options: applied to the MJCF by sim::applyModelOptions (sim/model_options.hpp)
+  p.model.ee_friction = r.number(n, "plant", "ee_friction", 0.0, kFrictionMax, false);
+  p.model.ee_stiffness_N_m =
       r.number(n, "plant", "ee_stiffness_N_m", kEeStiffnessMin_N_m, kEeStiffnessMax_N_m, false);
+  p.model.ee_damping_N_s_m =
+      r.number(n, "plant", "ee_damping_N_s_m", 0.0, kEeDampingMax_N_s_m, false);
   const double height = sim::kVerticalOffsetBound_m, offset = sim::kThrustOffsetBound_m;
   p.ee_tip_height_m = r.number(n, "plant", "ee_tip_height_m", -height, height, false);
   p.hinge_height_m = r.number(n, "plant", "hinge_height_m", -height, height, false);
   p.back_thrust_offset_m = r.number(n, "plant", "back_thrust_offset_m", -offset, offset, false);
   p.tilt_drive = r.boolean(n, "plant", "tilt_drive");
-  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  using controller::kRadToDeg;
   using Drive = sim::TiltDriveBounds;
   p.tilt_backlash_deg =
       r.number(n, "plant", "tilt_backlash_deg", 0.0, Drive::kMaxBacklash_rad * kRadToDeg, false);

@@ -7,6 +7,7 @@
 #include <complex>
 
 #include "../common/tolerances.hpp"
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/geometry_offsets.hpp"
 #include "aerobull/sim/model_loader.hpp"
@@ -22,7 +23,7 @@ using aerobull::test::kDiscreteResponseTol_m_s;
 using aerobull::test::kKinematicsTol;
 using aerobull::test::kSettledAngleTol_rad;
 
-constexpr double kPi = 3.14159265358979323846;
+using controller::kPi;
 constexpr double kDt_s = 0.001;
 
 struct LoadedVehicle {

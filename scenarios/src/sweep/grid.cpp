@@ -98,6 +98,7 @@ const std::vector<ParameterSpec>& specs() {
        }},
       {"ee_friction", Kind::kNumber, section("plant", "ee_friction")},
       {"ee_stiffness_N_m", Kind::kNumber, section("plant", "ee_stiffness_N_m")},
+      {"ee_damping_N_s_m", Kind::kNumber, section("plant", "ee_damping_N_s_m")},
       {"ee_tip_height_m", Kind::kNumber, section("plant", "ee_tip_height_m")},
       {"hinge_height_m", Kind::kNumber, section("plant", "hinge_height_m")},
       {"back_thrust_offset_m", Kind::kNumber, section("plant", "back_thrust_offset_m")},

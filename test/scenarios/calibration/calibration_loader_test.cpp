@@ -86,8 +86,22 @@ TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
                                        ""));
   const std::vector<std::string> names =
       scalarParameterNames(c.scenarios[0].base, kSource + "/scenarios", kSource + "/models");
-  const std::vector<std::string> expected = {"delta_p_m",           "l_m",     "ee_friction",
-                                             "ee_stiffness_N_m",    "K_x_N_m", "D_x_N_s_m",
+  const std::vector<std::string> expected = {"delta_p_m",
+                                             "l_m",
+                                             "ee_friction",
+                                             "ee_stiffness_N_m",
+                                             "ee_damping_N_s_m",
+                                             "ee_tip_height_m",
+                                             "hinge_height_m",
+                                             "back_thrust_offset_m",
+                                             "tilt_backlash_deg",
+                                             "tilt_compliance_margin_deg",
+                                             "tilt_stiffness_Nm_per_rad",
+                                             "mocap_rate_Hz",
+                                             "velocity_cutoff_Hz",
+                                             "rotor_hover_speed_ratio",
+                                             "K_x_N_m",
+                                             "D_x_N_s_m",
                                              "wall_inclination_deg"};
   EXPECT_EQ(names, expected) << "vectors and the seed are not calibratable";
 }
@@ -114,8 +128,10 @@ TEST(CalibrationLoader, EachProblemIsOneLine) {
        "calib.yaml:5: parameters[0].max: "},
       {"not a scalar parameter", replaced(base, "name: K_x_N_m", "name: K_N_m"),
        "calib.yaml:5: parameters[0].name: not a scalar sweep parameter: K_N_m (allowed: "
-       "delta_p_m, l_m, ee_friction, ee_stiffness_N_m, K_x_N_m, D_x_N_s_m, "
-       "wall_inclination_deg)"},
+       "delta_p_m, l_m, ee_friction, ee_stiffness_N_m, ee_damping_N_s_m, ee_tip_height_m, "
+       "hinge_height_m, back_thrust_offset_m, tilt_backlash_deg, tilt_compliance_margin_deg, "
+       "tilt_stiffness_Nm_per_rad, mocap_rate_Hz, velocity_cutoff_Hz, rotor_hover_speed_ratio, "
+       "K_x_N_m, D_x_N_s_m, wall_inclination_deg)"},
       {"empty bounds", replaced(base, "min: 10", "min: 50"),
        "calib.yaml:5: parameters[0].max: empty bounds: max 40 is not above min 50 (allowed: "
        "min < max)"},

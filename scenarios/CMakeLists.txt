@@ -11,11 +11,14 @@ add_library(aerobull_scenario_core
   src/outputs.cpp
   src/plots.cpp
   src/golden.cpp
+  src/phase_metrics_json.cpp
 )
 add_library(aerobull::scenario_core ALIAS aerobull_scenario_core)
 target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json aerobull_warnings
+                      aerobull_analysis  # the per-phase statistics, oscillation, verdict
+                      nlohmann_json::nlohmann_json  # phase_metrics_json.hpp
+                      PRIVATE yaml-cpp aerobull_warnings
                               aerobull::sim)  # the plant options' physical bounds
 
 if(TARGET aerobull_sim)

@@ -1,5 +1,9 @@
 #include "aerobull/scenarios/metrics.hpp"
 
+#include "aerobull/scenarios/analysis/oscillation.hpp"
+#include "aerobull/scenarios/analysis/statistics.hpp"
+#include "aerobull/scenarios/analysis/verdict.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,6 +28,77 @@ const char* failureName(Failure f) {
   }
   return "unknown";
 }
+
+namespace {
+
+bool isBackRotor(int i) { return i == 2 || i == 3 || i == 4 || i == 7; }  // rotors 3, 4, 5, 8
+
+OscillationFigures oscillationOf(const std::vector<double>& x, double dt_s, double peak_floor) {
+  OscillationFigures f;
+  if (x.size() < 2 || !(dt_s > 0.0)) return f;
+  analysis::OscillationOptions options;
+  options.peak_floor = peak_floor;
+  const analysis::Oscillation o = analysis::analyzeOscillation(x, dt_s, options);
+  f.amplitude = o.amplitude;
+  f.freq_Hz = o.frequency_Hz;  // NaN when !found
+  f.envelope_growth_per_s = o.envelope_growth_per_s;
+  return f;
+}
+
+/// Figures of the samples of phase `index` with time >= start_s (all of them for -inf).
+WindowFigures windowFigures(const std::vector<Sample>& samples, int index, double start_s,
+                            double force_noise_std_N) {
+  WindowFigures w;
+  std::vector<double> force, back, front, pitch, yaw;
+  std::array<double, 3> err_max{0.0, 0.0, 0.0};
+  double t_first = 0.0, t_last = 0.0;
+  for (const Sample& s : samples) {
+    if (s.phase != index || s.time_s < start_s) continue;
+    if (force.empty()) t_first = s.time_s;
+    t_last = s.time_s;
+    force.push_back(s.force_N);
+    double b = 0.0, f = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      double& slot = isBackRotor(i) ? b : f;
+      slot = std::max(slot, s.rotor_ratio[static_cast<std::size_t>(i)]);
+    }
+    back.push_back(b);
+    front.push_back(f);
+    pitch.push_back(s.attitude_deg[1]);
+    yaw.push_back(s.attitude_deg[2]);
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double e = std::abs(std::remainder(s.attitude_deg[a] - s.attitude_ref_deg[a], 360.0));
+      err_max[a] = std::max(err_max[a], e);
+    }
+  }
+  w.samples = static_cast<int>(force.size());
+  if (force.empty()) return w;
+  // a NaN sample is a failure the runner flags; summarize() would throw on it
+  for (const std::vector<double>* v : {&force, &back, &front, &pitch, &yaw})
+    for (double x : *v)
+      if (!std::isfinite(x)) return w;
+  const analysis::SignalSummary fs = analysis::summarize(force);
+  w.force_mean_N = fs.mean;
+  w.force_std_N = fs.std;
+  w.force_min_N = fs.min;
+  w.force_max_N = fs.max;
+  w.force_p99_N = fs.p99;
+  const analysis::SignalSummary bs = analysis::summarize(back);
+  const analysis::SignalSummary ns = analysis::summarize(front);
+  w.omega_ratio_max_back = bs.max;
+  w.omega_ratio_p99_back = bs.p99;
+  w.omega_ratio_max_front = ns.max;
+  w.omega_ratio_p99_front = ns.p99;
+  w.attitude_error_max_axis_deg = err_max;
+  const double dt_s = force.size() > 1 ? (t_last - t_first) / (force.size() - 1.0) : 0.0;
+  // peaks under 3 x the noise std are noise, not an envelope (analysis::OscillationOptions)
+  w.force = oscillationOf(force, dt_s, 3.0 * force_noise_std_N);
+  w.pitch = oscillationOf(pitch, dt_s, 0.0);
+  w.yaw = oscillationOf(yaw, dt_s, 0.0);
+  return w;
+}
+
+}  // namespace
 
 PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
                                  const std::vector<Sample>& samples, double phase_start_s,
@@ -83,6 +158,31 @@ PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
   m.verdict = why.str();
   m.stable = m.verdict.empty();
   if (m.stable) m.verdict = "stable";
+
+  m.settled = windowFigures(samples, index, window_start, rule.force_noise_std_N);
+  m.whole_phase = windowFigures(samples, index, -std::numeric_limits<double>::infinity(),
+                                rule.force_noise_std_N);
+
+  // the four-valued verdict (analysis/verdict.hpp) on the settled window's force
+  if (failure != Failure::kNone || !completed || m.samples == 0 ||
+      !std::isfinite(m.settled.force.amplitude) || !std::isfinite(m.attitude_error_max_deg)) {
+    m.oscillation_verdict = analysis::verdictName(analysis::Verdict::kFailed);
+    m.oscillation_verdict_reason = failure != Failure::kNone ? failureName(failure)
+                                   : !completed              ? "not reached"
+                                   : m.samples == 0          ? "no samples after settle"
+                                                             : "non-finite signal";
+  } else {
+    analysis::VerdictRule verdict_rule;
+    verdict_rule.noise_std = rule.force_noise_std_N;
+    verdict_rule.attitude_error_max_deg = rule.attitude_error_max_deg;
+    analysis::VerdictInputs in;
+    in.amplitude = m.settled.force.amplitude;
+    in.envelope_growth_per_s = m.settled.force.envelope_growth_per_s;
+    in.attitude_error_max_deg = m.attitude_error_max_deg;
+    const analysis::VerdictResult v = analysis::classify(in, verdict_rule);
+    m.oscillation_verdict = analysis::verdictName(v.verdict);
+    m.oscillation_verdict_reason = v.reason;
+  }
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "aerobull/scenarios/outputs.hpp"
 
+#include "aerobull/scenarios/phase_metrics_json.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
@@ -111,6 +113,7 @@ std::string summaryJson(const Scenario& scenario, const RunRecord& record,
     r["failure"] = failureName(p.failure);
     r["stable"] = p.stable;
     r["verdict"] = p.verdict;
+    writeOscillationFields(r, p);
     phases.push_back(r);
   }
   j["phases"] = phases;

@@ -1,8 +1,13 @@
 #include "aerobull/scenarios/metrics.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <functional>
+#include <random>
+
+#include "aerobull/scenarios/outputs.hpp"
 
 namespace aerobull::scenarios {
 namespace {
@@ -51,6 +56,128 @@ TEST(Metrics, OscillationLostContactAndFailuresAreUnstable) {
       computePhaseMetrics(pushScenario(), 0, samples(0.2, true), 0, Failure::kFlip, true);
   EXPECT_FALSE(f.stable);
   EXPECT_EQ(f.verdict, "flip");
+}
+
+// --- the figures over both windows and the four-valued verdict -----------------------------
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 0.004;                          // 250 Hz, as the runner
+constexpr double kSettle = 4.0;                        // pushScenario()'s settle_s
+constexpr double kNoiseStd = 0.05;                     // kForceNoiseStdShippedModelN
+constexpr double kFreqTolHz = 0.02;                    // 6 s window, refined FFT peak
+constexpr double kNoisePeakExcessMax = 4 * kNoiseStd;  // noise's part of a half p-p, N = 1500
+constexpr double kGrowthTolPerS = 0.03;                // log-fit of ~24 peaks
+constexpr double kStatTol = 1e-9;                      // exact figures of built samples
+
+// 10 s of phase 0 with force(t), deterministic Gaussian noise of kNoiseStd when `noisy`
+std::vector<Sample> phaseSamples(const std::function<double(double)>& force, bool noisy) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, kNoiseStd);
+  std::vector<Sample> v = samples(0.0, true);
+  for (Sample& s : v) s.force_N = force(s.time_s) + (noisy ? noise(rng) : 0.0);
+  return v;
+}
+
+PhaseMetrics metricsOf(const std::vector<Sample>& v, Failure failure = Failure::kNone,
+                       bool completed = true) {
+  return computePhaseMetrics(pushScenario(), 0, v, 0.0, failure, completed);
+}
+
+TEST(PhaseOscillation, SustainedSineIsOscillatingWithItsFrequencyAmplitudeAndFlatEnvelope) {
+  const double f_Hz = 2.0, a_N = 0.5;
+  const auto m = metricsOf(
+      phaseSamples([&](double t) { return 13.0 + a_N * std::sin(2 * kPi * f_Hz * t); }, true));
+  EXPECT_NEAR(m.settled.force.freq_Hz, f_Hz, kFreqTolHz);
+  // half p-p includes the noise at the crest and the trough: at most ~sqrt(2 ln N) = 3.8 std
+  EXPECT_GT(m.settled.force.amplitude, a_N);
+  EXPECT_LT(m.settled.force.amplitude, a_N + kNoisePeakExcessMax);
+  EXPECT_NEAR(m.settled.force.envelope_growth_per_s, 0.0, kGrowthTolPerS);
+  EXPECT_EQ(m.oscillation_verdict, "oscillating") << m.oscillation_verdict_reason;
+  EXPECT_TRUE(m.stable) << "the original verdict (std 0.35 N < 1 N) is unchanged: " << m.verdict;
+  EXPECT_NEAR(m.settled.force_p99_N, 13.0 + a_N, kNoisePeakExcessMax);
+}
+
+TEST(PhaseOscillation, GrowingSineIsUnstableWithItsGrowthRate) {
+  const double sigma = 0.3;  // [1/s], doubling in 2.3 s
+  const auto m = metricsOf(phaseSamples(
+      [&](double t) {
+        return 13.0 + 0.3 * std::exp(sigma * (t - kSettle)) * std::sin(2 * kPi * 2.0 * t);
+      },
+      true));
+  EXPECT_NEAR(m.settled.force.freq_Hz, 2.0, 0.05);  // a growing sine's peak is wider
+  EXPECT_NEAR(m.settled.force.envelope_growth_per_s, sigma, kGrowthTolPerS);
+  EXPECT_EQ(m.oscillation_verdict, "unstable") << m.oscillation_verdict_reason;
+}
+
+TEST(PhaseOscillation, FlatNoisyForceIsStable) {
+  const auto m = metricsOf(phaseSamples([](double) { return 13.0; }, true));
+  EXPECT_LT(m.settled.force.amplitude, 6 * kNoiseStd);
+  EXPECT_EQ(m.oscillation_verdict, "stable") << m.oscillation_verdict_reason;
+  EXPECT_NEAR(m.settled.force_mean_N, m.force_mean_N, 1e-9);
+  EXPECT_NEAR(m.settled.force_std_N, m.force_std_N, 1e-9);
+  EXPECT_EQ(m.settled.samples, m.samples);
+}
+
+TEST(PhaseOscillation, FailureAndUnreachedPhaseAreFailed) {
+  const auto v = phaseSamples([](double) { return 13.0; }, true);
+  EXPECT_EQ(metricsOf(v, Failure::kCrash).oscillation_verdict, "failed");
+  const auto unreached = metricsOf({}, Failure::kNone, false);
+  EXPECT_EQ(unreached.oscillation_verdict, "failed");
+  EXPECT_EQ(unreached.oscillation_verdict_reason, "not reached");
+  EXPECT_TRUE(std::isnan(unreached.settled.force_p99_N));
+}
+
+TEST(PhaseOscillation, AttitudeErrorPerAxisWrapsYaw) {
+  auto v = phaseSamples([](double) { return 13.0; }, false);
+  for (Sample& s : v) {
+    s.attitude_deg = {1.0, -2.0, 179.0};
+    s.attitude_ref_deg = {-2.0, -1.5, -179.0};  // yaw across +-180: 2 deg, not 358
+  }
+  v[2250].attitude_deg[0] = 4.0;  // t = 9 s, in the settled window: roll error 6
+  const auto m = metricsOf(v);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[0], 6.0, kStatTol);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[1], 0.5, kStatTol);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[2], 2.0, kStatTol);
+}
+
+TEST(PhaseOscillation, StartTransientShowsInTheWholePhaseOnly) {
+  auto v = phaseSamples([](double t) { return t < 1.0 ? 13.0 + 10.0 * (1.0 - t) : 13.0; }, false);
+  for (Sample& s : v)
+    if (s.time_s < 1.0) s.rotor_ratio[2] = 0.95;  // a back rotor peaks during the transient
+  const auto m = metricsOf(v);
+  EXPECT_NEAR(m.whole_phase.force_max_N, 23.0, kStatTol);
+  EXPECT_NEAR(m.settled.force_max_N, 13.0, kStatTol);
+  EXPECT_NEAR(m.whole_phase.force_min_N, 13.0, kStatTol);
+  EXPECT_NEAR(m.whole_phase.omega_ratio_max_back, 0.95, kStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_max_back, 0.7, kStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_p99_back, 0.7, kStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_p99_front, 0.4, kStatTol);
+  EXPECT_GT(m.whole_phase.force_p99_N, m.settled.force_p99_N);
+  EXPECT_EQ(m.whole_phase.samples, 2500);
+  EXPECT_EQ(m.settled.samples, 1500);
+}
+
+TEST(PhaseOscillation, SummaryJsonCarriesTheNewFieldsWithNullForUnmeasured) {
+  Scenario sc = pushScenario();
+  RunRecord record;
+  record.samples = phaseSamples([](double) { return 13.0; }, false);  // flat: no frequency
+  record.phases.push_back(metricsOf(record.samples));
+  const auto j = nlohmann::json::parse(summaryJson(sc, record, "hash"));
+  const auto& p = j.at("phases").at(0);
+  for (const char* key :
+       {"force_min_N", "force_p99_N", "omega_ratio_p99_back", "omega_ratio_p99_front",
+        "attitude_error_max_roll_deg", "attitude_error_max_pitch_deg", "attitude_error_max_yaw_deg",
+        "force_oscillation_freq_Hz", "force_oscillation_amplitude_N", "force_envelope_growth_per_s",
+        "pitch_oscillation_freq_Hz", "pitch_oscillation_amplitude_deg",
+        "pitch_envelope_growth_per_s", "yaw_oscillation_freq_Hz", "yaw_oscillation_amplitude_deg",
+        "yaw_envelope_growth_per_s", "oscillation_verdict", "oscillation_verdict_reason",
+        "whole_phase"})
+    EXPECT_TRUE(p.contains(key)) << key;
+  EXPECT_TRUE(p.at("force_oscillation_freq_Hz").is_null());
+  EXPECT_TRUE(p.at("force_envelope_growth_per_s").is_null());
+  EXPECT_EQ(p.at("oscillation_verdict"), "stable");
+  EXPECT_EQ(p.at("whole_phase").at("samples"), 2500);
+  EXPECT_DOUBLE_EQ(p.at("whole_phase").at("force_p99_N").get<double>(), 13.0);
 }
 
 }  // namespace

@@ -6,6 +6,11 @@
 
 namespace aerobull::scenarios {
 
+/// Standard deviation of the contact force that the estimator noise alone makes: the force std
+/// measured over the steady push phases of the shipped model (README results table, +- 0.05 N).
+/// The four-valued verdict's noise threshold is 6 x this (analysis/verdict.hpp).
+inline constexpr double kForceNoiseStdShippedModelN = 0.05;
+
 /// Thresholds of the stability verdict.
 struct StabilityRule {
   double attitude_error_max_deg = 10.0;  ///< beyond it the vehicle is not "holding attitude"
@@ -15,6 +20,8 @@ struct StabilityRule {
   /// oscillation" as the paper describes Case 2 at delta_p = 0.6 m.
   double force_std_max_abs_N = 1.0;
   double force_std_max_rel = 0.15;
+  /// Sensor noise std of the force for the oscillation verdict (analysis::VerdictRule).
+  double force_noise_std_N = kForceNoiseStdShippedModelN;
 };
 
 /// Metrics of phase `index` over samples with time >= phase start + settle_s.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,37 @@ struct Sample {
 enum class Failure { kNone, kNanState, kFlip, kCrash, kContactLost, kSimulatorWarning };
 const char* failureName(Failure f);
 
+/// Oscillation figures of one signal over one window (analysis::analyzeOscillation). NaN when
+/// not measured: frequency and growth when no dominant frequency (or too few peaks) was found,
+/// all three when the window has fewer than 2 samples.
+struct OscillationFigures {
+  double freq_Hz = std::numeric_limits<double>::quiet_NaN();                ///< dominant frequency
+  double amplitude = std::numeric_limits<double>::quiet_NaN();              ///< half p-p, detrended
+  double envelope_growth_per_s = std::numeric_limits<double>::quiet_NaN();  ///< [1/s]
+};
+
+/// The figures of one window of a phase (the settled window or the whole phase); NaN when the
+/// window is empty. The rotor percentiles are of the group's largest ratio at each sample.
+struct WindowFigures {
+  int samples = 0;
+  double force_mean_N = std::numeric_limits<double>::quiet_NaN();
+  double force_std_N = std::numeric_limits<double>::quiet_NaN();  ///< population std
+  double force_min_N = std::numeric_limits<double>::quiet_NaN();
+  double force_max_N = std::numeric_limits<double>::quiet_NaN();
+  double force_p99_N = std::numeric_limits<double>::quiet_NaN();
+  double omega_ratio_max_back = std::numeric_limits<double>::quiet_NaN();
+  double omega_ratio_max_front = std::numeric_limits<double>::quiet_NaN();
+  double omega_ratio_p99_back = std::numeric_limits<double>::quiet_NaN();
+  double omega_ratio_p99_front = std::numeric_limits<double>::quiet_NaN();
+  /// max |measured - reference| per axis (roll, pitch, yaw), wrapped to [-180, 180] [deg]
+  std::array<double, 3> attitude_error_max_axis_deg{std::numeric_limits<double>::quiet_NaN(),
+                                                    std::numeric_limits<double>::quiet_NaN(),
+                                                    std::numeric_limits<double>::quiet_NaN()};
+  OscillationFigures force;  ///< [N]
+  OscillationFigures pitch;  ///< measured pitch [deg]
+  OscillationFigures yaw;    ///< measured yaw [deg]
+};
+
 struct PhaseMetrics {
   std::string name;
   bool push = false;
@@ -42,7 +74,13 @@ struct PhaseMetrics {
   Failure failure = Failure::kNone;
   bool completed = true;  ///< the phase ran to its end
   bool stable = true;
-  std::string verdict;  ///< why not stable, or "stable"
+  std::string verdict;        ///< why not stable, or "stable"
+  WindowFigures settled;      ///< after settle_s (the window of the fields above)
+  WindowFigures whole_phase;  ///< every sample of the phase
+  /// analysis::classify() on the settled window's force and attitude error: "stable",
+  /// "oscillating", "unstable" or "failed" (rule in analysis/verdict.hpp and the README)
+  std::string oscillation_verdict;
+  std::string oscillation_verdict_reason;  ///< the rule that decided, with the numbers
 };
 
 struct RunRecord {

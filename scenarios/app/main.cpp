@@ -102,10 +102,9 @@ int main(int argc, char** argv) {
   report_cmd->add_option("--readme", readme, "replace the results table in this file")
       ->check(CLI::ExistingFile);
 
-  const std::vector<CommandRunner> extra = {registerSweepCommands(app, paths),
-                                            registerModelCommands(app, paths),
-                                            registerSitlCommand(app, paths),
-                                            registerCalibrateCommand(app, paths)};
+  const std::vector<CommandRunner> extra = {
+      registerSweepCommands(app, paths), registerModelCommands(app, paths),
+      registerSitlCommand(app, paths), registerCalibrateCommand(app, paths)};
 
   try {
     app.parse(argc, argv);

@@ -30,6 +30,7 @@ add_library(aerobull_sim
   src/contact_sensor.cpp
   src/geometry_offsets.cpp
   src/tilt_drive_model.cpp
+  src/stick_slip_friction.cpp
   src/apply_model_options.cpp
   src/plant.cpp
 )

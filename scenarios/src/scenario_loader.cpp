@@ -14,6 +14,7 @@
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/geometry_offsets.hpp"
 #include "aerobull/sim/plant.hpp"
+#include "aerobull/sim/stick_slip_friction.hpp"
 #include "aerobull/sim/tilt_drive_model.hpp"
 #include "yaml_diagnostics.hpp"
 
@@ -182,11 +183,27 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
 void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   if (!r.isMap(n, "plant")) return;
   r.checkKeys(n, "plant",
-              {"motor_lag", "servo_rate_limits", "estimator_noise", "estimator_latency_s",
-               "ee_friction", "ee_stiffness_N_m", "ee_damping_N_s_m", "ee_tip_height_m",
-               "hinge_height_m", "back_thrust_offset_m", "tilt_drive", "tilt_backlash_deg",
-               "tilt_compliance_margin_deg", "tilt_stiffness_Nm_per_rad", "mocap_velocity",
-               "mocap_rate_Hz", "velocity_cutoff_Hz", "rotor_hover_speed_ratio"});
+              {"motor_lag",
+               "servo_rate_limits",
+               "estimator_noise",
+               "estimator_latency_s",
+               "ee_friction",
+               "ee_stiffness_N_m",
+               "ee_damping_N_s_m",
+               "ee_tip_height_m",
+               "hinge_height_m",
+               "back_thrust_offset_m",
+               "tilt_drive",
+               "tilt_backlash_deg",
+               "tilt_compliance_margin_deg",
+               "tilt_stiffness_Nm_per_rad",
+               "mocap_velocity",
+               "mocap_rate_Hz",
+               "velocity_cutoff_Hz",
+               "rotor_hover_speed_ratio",
+               "stick_slip",
+               "ee_static_friction",
+               "ee_kinetic_friction"});
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");
   p.estimator_noise = r.boolean(n, "plant", "estimator_noise");
@@ -217,6 +234,18 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
       r.number(n, "plant", "mocap_rate_Hz", Mocap::kMinRate_Hz, Mocap::kMaxRate_Hz, false);
   p.velocity_cutoff_Hz =
       r.number(n, "plant", "velocity_cutoff_Hz", Mocap::kMinCutoff_Hz, Mocap::kMaxCutoff_Hz, false);
+  p.stick_slip = r.boolean(n, "plant", "stick_slip");
+  using Slip = sim::StickSlipBounds;
+  p.ee_static_friction =
+      r.number(n, "plant", "ee_static_friction", Slip::kMinStatic, Slip::kMaxStatic, false);
+  p.ee_kinetic_friction =
+      r.number(n, "plant", "ee_kinetic_friction", Slip::kMinKinetic, Slip::kMaxStatic, false);
+  if (p.ee_static_friction && p.ee_kinetic_friction &&
+      *p.ee_kinetic_friction > *p.ee_static_friction) {
+    r.error(n["ee_kinetic_friction"], "plant.ee_kinetic_friction",
+            fmt(*p.ee_kinetic_friction) + " is above ee_static_friction",
+            "at most ee_static_friction = " + fmt(*p.ee_static_friction));
+  }
   p.rotor_hover_speed_ratio = r.number(n, "plant", "rotor_hover_speed_ratio",
                                        sim::kMinHoverSpeedRatio, sim::kMaxHoverSpeedRatio, false);
 }

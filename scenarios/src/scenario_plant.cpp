@@ -38,6 +38,9 @@ sim::PlantConfig plantConfigFor(const Scenario& scenario, std::uint64_t seed) {
   if (o.rotor_hover_speed_ratio) {
     config.vehicle.rotor.hover_speed_ratio = *o.rotor_hover_speed_ratio;
   }
+  if (o.stick_slip) config.stick_slip.enabled = *o.stick_slip;
+  if (o.ee_static_friction) config.stick_slip.static_coefficient = *o.ee_static_friction;
+  if (o.ee_kinetic_friction) config.stick_slip.kinetic_coefficient = *o.ee_kinetic_friction;
   config.model = o.model;
   config.model.wall = scenario.wall;
   return config;

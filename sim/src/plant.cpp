@@ -82,6 +82,11 @@ Plant::Plant(ModelPtr model, const PlantConfig& config)
   if (config_.model.wall) wall_pose_ = *config_.model.wall;
   checkModel();
   applyGeometryOffsets(model_.get(), data_.get(), config_.geometry);
+  if (config_.stick_slip.enabled) {
+    if (!contact_sensor_.hasWall()) throw SimulationError("stick-slip needs a scene with a wall");
+    stick_slip_.configure(model_.get(), contact_sensor_.eeTipGeom(), contact_sensor_.wallGeom(),
+                          config_.stick_slip);
+  }
   if (config_.tilt_drive.enabled) {
     // the drive's torque law replaces the MJCF's PD: ctrl becomes the hinge torque
     mjModel* m = model_.get();
@@ -205,6 +210,7 @@ void Plant::reset(const InitialState& initial, std::uint64_t seed) {
     v[3 + k] = initial.w_B[k];
   }
   tilt_servo_.reset(initial.tilt_rad);
+  stick_slip_.reset();
   plate_servo_.reset(initial.plate_position_m);
   d->qpos[tilt_qpos_] = tilt_servo_.goal();
   d->qpos[shift_qpos_] = plate_servo_.goal();
@@ -263,6 +269,7 @@ void Plant::step(const controller::ActuatorCommand& command) {
     tilt_servo_.step(held_.tilt_rad, dt);
     plate_servo_.step(held_.plate_position_m, dt);
     applyControls();
+    if (config_.stick_slip.enabled) stick_slip_.update(model_.get(), d);
     mj_step(m, d);
     throwIfMujocoWarning(d, "Plant::step");
     crashed = crashed || contact_sensor_.crashContact(d);

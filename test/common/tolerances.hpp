@@ -30,5 +30,9 @@ inline constexpr double kSettledAngleTol_rad = 1e-7;
 /// the filter's pole (0.37 at 125 Hz, 20 Hz cut-off) has decayed to 1e-100 after 250 samples;
 /// round-off of the differences of 1 m positions over 8 ms is ~1e-13 m/s.
 inline constexpr double kDiscreteResponseTol_m_s = 1e-9;
+/// Breakaway pull of a ball pressed on a wall vs mu_s N: MuJoCo's soft contact (solimp 0.95)
+/// lets the stuck ball creep, and the switch waits for 5 mm/s, so the pull ramps a little past
+/// the Coulomb limit before the state flips; 5 % of mu_s N covers both.
+inline constexpr double kBreakawayRelTol = 0.05;
 
 }  // namespace aerobull::test

@@ -1,6 +1,6 @@
 // The plant's fidelity options, each alone against an answer known in closed form: the geometry
 // offsets (tip height, hinge height, thrust points off the hinge), the AX-12A tilt drive's torque
-// law with its dead zone, the mocap-differenced velocity, the rotors' real top speed.
+// law with its dead zone, the mocap-differenced velocity, the rotors' real top speed, stick-slip.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/model_names.hpp"
 #include "aerobull/sim/plant.hpp"
+#include "aerobull/sim/stick_slip_friction.hpp"
 #include "aerobull/sim/tilt_drive_model.hpp"
 #include "sim_test_support.hpp"
 
@@ -220,6 +221,70 @@ TEST(RotorTopSpeed, PlantClampsAtItsOwnMaximum) {
   full.rotor_speed_rad_s.fill(2000.0);
   for (int k = 0; k < 100; ++k) plant.step(full);
   for (double w : plant.rotorSpeeds_rad_s()) EXPECT_LE(w, plant.maxRotorSpeed_rad_s());
+}
+
+// A 3.12 kg ball (the vehicle behind its EE tip: tangential motion moves the whole vehicle)
+// pressed on a vertical wall with N = 10 N, no gravity, pulled along
+// the wall by a force that ramps at 2 N/s: it breaks away when the pull reaches mu_s N (the
+// analytic slip threshold of Coulomb friction); once sliding, a pull between mu_k N and mu_s N
+// keeps it sliding, while the same pull on a ball that never slid leaves it stuck.
+struct BallOnWall {
+  static constexpr const char* kMjcf = R"(<mujoco><option timestep="0.001" gravity="0 0 0"/>
+      <worldbody><geom name="wall" type="box" pos="0.05 0 0" size="0.01 1 1"/>
+      <body name="ball" pos="0.028 0 0"><joint type="slide" axis="1 0 0"/>
+        <joint name="up" type="slide" axis="0 0 1"/>
+        <geom name="tip" type="sphere" size="0.012" mass="3.12"/></body></worldbody>
+      <contact><pair geom1="tip" geom2="wall" condim="3" friction="1 1"
+        solref="0.004 1" solimp="0.95 0.99 0.001"/></contact></mujoco>)";
+  ModelPtr model = loadModel(test::writeTempFile("ball_on_wall.xml", kMjcf));
+  DataPtr data = makeData(model.get());
+  StickSlipFriction friction;
+  explicit BallOnWall(const StickSlipParams& params) {
+    friction.configure(model.get(), mj_name2id(model.get(), mjOBJ_GEOM, "tip"),
+                       mj_name2id(model.get(), mjOBJ_GEOM, "wall"), params);
+  }
+  /// One step with normal force N toward the wall and tangential pull F (along z).
+  void step(double normal_N, double pull_N) {
+    data->qfrc_applied[0] = normal_N;
+    data->qfrc_applied[1] = pull_N;
+    friction.update(model.get(), data.get());
+    mj_step(model.get(), data.get());
+  }
+  double upSpeed_m_s() const { return data->qvel[1]; }
+};
+
+TEST(StickSlip, BreaksAwayAtTheStaticThresholdAndSlidesOnAboveTheKineticOne) {
+  StickSlipParams params;
+  params.enabled = true;  // mu_s 1.2, mu_k 0.8
+  const double normal_N = 10.0;
+  BallOnWall ball(params);
+  for (int k = 0; k < 300; ++k) ball.step(normal_N, 0.0);  // settle onto the wall
+  ASSERT_FALSE(ball.friction.sliding());
+  double breakaway_N = std::nan("");
+  for (int k = 1; k <= 10000 && std::isnan(breakaway_N); ++k) {
+    const double pull_N = 0.002 * k;  // 2 N/s
+    ball.step(normal_N, pull_N);
+    if (ball.friction.sliding()) breakaway_N = pull_N;
+  }
+  EXPECT_NEAR(breakaway_N, params.static_coefficient * normal_N,
+              aerobull::test::kBreakawayRelTol * params.static_coefficient * normal_N);
+  // sliding: a pull midway between the kinetic and the static limit keeps it going
+  const double midway_N = 0.5 * (params.static_coefficient + params.kinetic_coefficient) * normal_N;
+  for (int k = 0; k < 500; ++k) ball.step(normal_N, midway_N);
+  EXPECT_TRUE(ball.friction.sliding());
+  EXPECT_GT(ball.upSpeed_m_s(), params.slip_speed_m_s);
+  // stuck: the same pull from rest never breaks it away
+  BallOnWall fresh(params);
+  for (int k = 0; k < 300; ++k) fresh.step(normal_N, 0.0);
+  for (int k = 0; k < 2000; ++k) fresh.step(normal_N, midway_N);
+  EXPECT_FALSE(fresh.friction.sliding());
+  EXPECT_LT(std::abs(fresh.upSpeed_m_s()), params.stick_speed_m_s);
+}
+
+TEST(StickSlip, RejectsAKineticCoefficientAboveTheStaticOne) {
+  StickSlipParams params;
+  params.kinetic_coefficient = 1.5;
+  EXPECT_THROW(BallOnWall{params}, std::invalid_argument);
 }
 
 }  // namespace

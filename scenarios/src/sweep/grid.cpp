@@ -108,6 +108,8 @@ const std::vector<ParameterSpec>& specs() {
       {"mocap_rate_Hz", Kind::kNumber, section("plant", "mocap_rate_Hz")},
       {"velocity_cutoff_Hz", Kind::kNumber, section("plant", "velocity_cutoff_Hz")},
       {"rotor_hover_speed_ratio", Kind::kNumber, section("plant", "rotor_hover_speed_ratio")},
+      {"ee_static_friction", Kind::kNumber, section("plant", "ee_static_friction")},
+      {"ee_kinetic_friction", Kind::kNumber, section("plant", "ee_kinetic_friction")},
       {"K_x_N_m", Kind::kNumber, gainAxis("K_N_m", &controller::ControlGains::K_N_m)},
       {"D_x_N_s_m", Kind::kNumber, gainAxis("D_N_s_m", &controller::ControlGains::D_N_s_m)},
       {"K_N_m", Kind::kVector3, section("controller", "K_N_m")},

@@ -62,6 +62,10 @@ struct PlantOverrides {
   std::optional<double> velocity_cutoff_Hz;
   // the real rotors' top speed, as a hover speed ratio (plant only; the controller keeps its own)
   std::optional<double> rotor_hover_speed_ratio;
+  // static and kinetic friction at the tip (sim::StickSlipParams)
+  std::optional<bool> stick_slip;
+  std::optional<double> ee_static_friction;
+  std::optional<double> ee_kinetic_friction;
 };
 
 struct InitialState {

@@ -27,6 +27,7 @@
 #include "aerobull/sim/model_options.hpp"
 #include "aerobull/sim/motor_model.hpp"
 #include "aerobull/sim/servo_model.hpp"
+#include "aerobull/sim/stick_slip_friction.hpp"
 #include "aerobull/sim/tilt_drive_model.hpp"
 #include "aerobull/sim/wall_pose.hpp"
 
@@ -58,6 +59,9 @@ struct PlantConfig {
   /// The AX-12A and gear pair as a torque law with dead zone (tilt_drive_model.hpp); off in the
   /// shipped model, which uses the MJCF's stiff PD.
   TiltDriveParams tilt_drive;
+  /// Static and kinetic friction at the EE tip (stick_slip_friction.hpp); off in the shipped
+  /// model (one coefficient, the scene's or ModelOptions::ee_friction).
+  StickSlipParams stick_slip;
   /// Changes to the compiled MJCF (wall pose, EE friction, stiffness, damping), applied once
   /// when the plant is built (sim/model_options.hpp).
   ModelOptions model;
@@ -139,6 +143,8 @@ class Plant {
   /// Servo goals now (rate limited): tilt [rad], plate [m].
   double tiltGoal_rad() const { return tilt_servo_.goal(); }
   double plateGoal_m() const { return plate_servo_.goal(); }
+  /// The EE tip slides on the wall (stick-slip model on), else false.
+  bool eeTipSliding() const { return config_.stick_slip.enabled && stick_slip_.sliding(); }
   /// EE spring compression [m] (>= 0 when pressed in).
   double eeCompression_m() const;
   /// Distance from O_B to the foremost point of the EE tip along x_B, in the current
@@ -176,6 +182,7 @@ class Plant {
   RateLimitedServo tilt_servo_;
   RateLimitedServo plate_servo_;
   TiltDrive tilt_drive_;
+  StickSlipFriction stick_slip_;
   EstimatorModel estimator_;
 
   // model indices, looked up once

@@ -5,10 +5,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_library(aerobull_scenario_core
+  src/multi_message_error.cpp
   src/scenario_loader.cpp
   src/reference_generator.cpp
   src/metrics.cpp
   src/outputs.cpp
+  src/phase_metrics_json.cpp
   src/plots.cpp
   src/golden.cpp
 )

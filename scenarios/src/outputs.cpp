@@ -9,6 +9,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "phase_metrics_json.hpp"
+
 namespace aerobull::scenarios {
 namespace {
 
@@ -21,11 +23,6 @@ void appendNumber(std::string& out, double v, int decimals) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   out += buf;
 }
-
-// JSON has no NaN: waypoint phases carry null for delta_p_m
-nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
-
-double round6(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 : v; }
 
 }  // namespace
 
@@ -95,23 +92,7 @@ std::string summaryJson(const Scenario& scenario, const RunRecord& record,
   j["stable"] = !record.anyUnstable();
   nlohmann::ordered_json phases = nlohmann::ordered_json::array();
   for (const PhaseMetrics& p : record.phases) {
-    nlohmann::ordered_json r;
-    r["name"] = p.name;
-    r["delta_p_m"] = numberOrNull(p.delta_p_m);
-    r["l_m"] = round6(p.l_m);
-    r["force_mean_N"] = round6(p.force_mean_N);
-    r["force_std_N"] = round6(p.force_std_N);
-    r["force_max_N"] = round6(p.force_max_N);
-    r["omega_ratio_max_back"] = round6(p.omega_ratio_max_back);
-    r["omega_ratio_max_front"] = round6(p.omega_ratio_max_front);
-    r["attitude_error_max_deg"] = round6(p.attitude_error_max_deg);
-    r["contact_fraction"] = round6(p.contact_fraction);
-    r["samples"] = p.samples;
-    r["completed"] = p.completed;
-    r["failure"] = failureName(p.failure);
-    r["stable"] = p.stable;
-    r["verdict"] = p.verdict;
-    phases.push_back(r);
+    phases.push_back(phaseMetricsJson(p, PhaseJsonPrecision::kMicro));
   }
   j["phases"] = phases;
   return j.dump(2) + "\n";

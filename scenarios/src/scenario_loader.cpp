@@ -257,14 +257,6 @@ std::string resolveScene(const std::string& scene, const std::string& base_dir,
 
 }  // namespace
 
-ScenarioError::ScenarioError(std::vector<std::string> messages)
-    : std::runtime_error([&] {
-        std::string all;
-        for (const auto& m : messages) all += (all.empty() ? "" : "\n") + m;
-        return all;
-      }()),
-      messages_(std::move(messages)) {}
-
 Scenario parseScenario(const std::string& yaml_text, const std::string& name,
                        const std::string& base_dir, const std::string& models_dir) {
   std::vector<std::string> errors;

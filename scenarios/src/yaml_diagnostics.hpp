@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "aerobull/scenarios/scenario_loader.hpp"
+#include "aerobull/scenarios/multi_message_error.hpp"
 
 namespace aerobull::scenarios {
 

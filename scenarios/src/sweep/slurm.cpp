@@ -50,14 +50,6 @@ std::string field(const std::string& record, const std::string& key) {
 
 }  // namespace
 
-SlurmError::SlurmError(std::vector<std::string> messages)
-    : std::runtime_error([&] {
-        std::string all;
-        for (const auto& m : messages) all += (all.empty() ? "" : "\n") + m;
-        return all;
-      }()),
-      messages_(std::move(messages)) {}
-
 std::string shardsDir(const SlurmJob& job) { return (fs::path(job.out_dir) / "shards").string(); }
 std::string logsDir(const SlurmJob& job) { return (fs::path(job.out_dir) / "slurm").string(); }
 std::string taskLog(const SlurmJob& job, int task) {

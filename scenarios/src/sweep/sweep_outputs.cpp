@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "../phase_metrics_json.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/sweep/sweep_plots.hpp"
@@ -47,10 +48,6 @@ std::string csvText(const std::string& s) {
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
-}
-
-ordered_json json6(double v) {
-  return std::isfinite(v) ? ordered_json(std::round(v * 1e6) / 1e6) : ordered_json(nullptr);
 }
 
 }  // namespace
@@ -167,27 +164,13 @@ std::string sweepJson(const SweepResults& results) {
     for (const ParameterValue& v : p.values) values[v.name] = v.text;
     ordered_json phases = ordered_json::array();
     for (const PhaseMetrics& m : p.phases) {
-      phases.push_back({{"name", m.name},
-                        {"delta_p_m", json6(m.delta_p_m)},
-                        {"l_m", json6(m.l_m)},
-                        {"force_mean_N", json6(m.force_mean_N)},
-                        {"force_std_N", json6(m.force_std_N)},
-                        {"force_max_N", json6(m.force_max_N)},
-                        {"omega_ratio_max_back", json6(m.omega_ratio_max_back)},
-                        {"omega_ratio_max_front", json6(m.omega_ratio_max_front)},
-                        {"attitude_error_max_deg", json6(m.attitude_error_max_deg)},
-                        {"contact_fraction", json6(m.contact_fraction)},
-                        {"samples", m.samples},
-                        {"completed", m.completed},
-                        {"failure", failureName(m.failure)},
-                        {"stable", m.stable},
-                        {"verdict", m.verdict}});
+      phases.push_back(phaseMetricsJson(m, PhaseJsonPrecision::kMicro));
     }
     ordered_json r = {{"point", p.index},
                       {"seed", p.seed},
                       {"parameters", values},
-                      {"delta_p_m", json6(p.delta_p_m)},
-                      {"l_m", json6(p.l_m)},
+                      {"delta_p_m", roundedToMicro(p.delta_p_m)},
+                      {"l_m", roundedToMicro(p.l_m)},
                       {"stable", p.stable},
                       {"failure", failureName(p.failure)}};
     if (!p.failure_detail.empty()) r["failure_detail"] = p.failure_detail;
@@ -197,19 +180,19 @@ std::string sweepJson(const SweepResults& results) {
   j["points"] = points;
   ordered_json map = ordered_json::array();
   for (const MapCell& c : mapCells(results)) {
-    map.push_back({{"delta_p_m", json6(c.delta_p_m)},
-                   {"l_m", json6(c.l_m)},
+    map.push_back({{"delta_p_m", roundedToMicro(c.delta_p_m)},
+                   {"l_m", roundedToMicro(c.l_m)},
                    {"points", c.points},
-                   {"force_mean_N", json6(c.force_mean_N)},
-                   {"stable_fraction", json6(c.stable_fraction)},
-                   {"omega_ratio_max_back", json6(c.omega_ratio_max_back)}});
+                   {"force_mean_N", roundedToMicro(c.force_mean_N)},
+                   {"stable_fraction", roundedToMicro(c.stable_fraction)},
+                   {"omega_ratio_max_back", roundedToMicro(c.omega_ratio_max_back)}});
   }
   j["map"] = map;
   ordered_json factors = ordered_json::array();
   for (const ForceFactor& f : forceFactors(results)) {
-    factors.push_back({{"l_m", json6(f.l_m)},
-                       {"force_max_stable_N", json6(f.force_max_stable_N)},
-                       {"force_generation_factor", json6(f.factor)}});
+    factors.push_back({{"l_m", roundedToMicro(f.l_m)},
+                       {"force_max_stable_N", roundedToMicro(f.force_max_stable_N)},
+                       {"force_generation_factor", roundedToMicro(f.factor)}});
   }
   j["force_generation"] = factors;
   return j.dump(2) + "\n";

@@ -7,6 +7,8 @@
 #include <map>
 #include <regex>
 
+#include "../phase_metrics_json.hpp"
+
 namespace aerobull::scenarios::sweep {
 namespace {
 
@@ -14,60 +16,6 @@ namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
 constexpr const char* kFormat = "aerobull-sweep-shard/1";
-
-Failure failureFromName(const std::string& name) {
-  for (Failure f : {Failure::kNone, Failure::kNanState, Failure::kFlip, Failure::kCrash,
-                    Failure::kContactLost, Failure::kSimulatorWarning}) {
-    if (name == failureName(f)) return f;
-  }
-  throw std::runtime_error("unknown failure '" + name + "'");
-}
-
-// JSON has no NaN: waypoint phases carry null for delta_p_m
-ordered_json numberOrNull(double v) { return std::isfinite(v) ? ordered_json(v) : nullptr; }
-double numberOrNan(const ordered_json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
-
-ordered_json phaseJson(const PhaseMetrics& p) {
-  return {{"name", p.name},
-          {"push", p.push},
-          {"delta_p_m", numberOrNull(p.delta_p_m)},
-          {"l_m", p.l_m},
-          {"force_mean_N", p.force_mean_N},
-          {"force_std_N", p.force_std_N},
-          {"force_max_N", p.force_max_N},
-          {"omega_ratio_max_back", p.omega_ratio_max_back},
-          {"omega_ratio_max_front", p.omega_ratio_max_front},
-          {"attitude_error_max_deg", p.attitude_error_max_deg},
-          {"contact_fraction", p.contact_fraction},
-          {"samples", p.samples},
-          {"failure", failureName(p.failure)},
-          {"completed", p.completed},
-          {"stable", p.stable},
-          {"verdict", p.verdict}};
-}
-
-PhaseMetrics phaseFrom(const ordered_json& j) {
-  PhaseMetrics p;
-  p.name = j.at("name");
-  p.push = j.at("push");
-  p.delta_p_m = numberOrNan(j.at("delta_p_m"));
-  p.l_m = j.at("l_m");
-  p.force_mean_N = j.at("force_mean_N");
-  p.force_std_N = j.at("force_std_N");
-  p.force_max_N = j.at("force_max_N");
-  p.omega_ratio_max_back = j.at("omega_ratio_max_back");
-  p.omega_ratio_max_front = j.at("omega_ratio_max_front");
-  p.attitude_error_max_deg = j.at("attitude_error_max_deg");
-  p.contact_fraction = j.at("contact_fraction");
-  p.samples = j.at("samples");
-  p.failure = failureFromName(j.at("failure"));
-  p.completed = j.at("completed");
-  p.stable = j.at("stable");
-  p.verdict = j.at("verdict");
-  return p;
-}
 
 ordered_json headerJson(const SweepHeader& h) {
   return {{"grid", h.grid},
@@ -102,14 +50,6 @@ SweepHeader headerFrom(const ordered_json& j) {
 bool sameGrid(const SweepHeader& a, const SweepHeader& b) { return headerJson(a) == headerJson(b); }
 
 }  // namespace
-
-MergeError::MergeError(std::vector<std::string> messages)
-    : std::runtime_error([&] {
-        std::string all;
-        for (const auto& m : messages) all += (all.empty() ? "" : "\n") + m;
-        return all;
-      }()),
-      messages_(std::move(messages)) {}
 
 SweepHeader headerOf(const Grid& grid, const std::string& model_hash) {
   SweepHeader h;
@@ -150,11 +90,12 @@ std::string shardJson(const Shard& shard) {
     ordered_json values = ordered_json::object();
     for (const ParameterValue& v : p.values) values[v.name] = v.text;
     ordered_json phases = ordered_json::array();
-    for (const PhaseMetrics& m : p.phases) phases.push_back(phaseJson(m));
+    for (const PhaseMetrics& m : p.phases)
+      phases.push_back(phaseMetricsJson(m, PhaseJsonPrecision::kFull));
     points.push_back({{"point", p.index},
                       {"seed", p.seed},
                       {"values", values},
-                      {"delta_p_m", numberOrNull(p.delta_p_m)},
+                      {"delta_p_m", exactOrNull(p.delta_p_m)},
                       {"l_m", p.l_m},
                       {"failure", failureName(p.failure)},
                       {"failure_detail", p.failure_detail},
@@ -188,7 +129,7 @@ Shard loadShard(const std::string& path) {
       r.failure = failureFromName(p.at("failure"));
       r.failure_detail = p.at("failure_detail");
       r.stable = p.at("stable");
-      for (const auto& m : p.at("phases")) r.phases.push_back(phaseFrom(m));
+      for (const auto& m : p.at("phases")) r.phases.push_back(phaseMetricsFromJson(m));
       s.points.push_back(std::move(r));
     }
     return s;

@@ -3,26 +3,16 @@
 // and nothing runs when there is any.
 #pragma once
 
-#include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "aerobull/scenarios/multi_message_error.hpp"
 #include "aerobull/scenarios/scenario.hpp"
 
 namespace aerobull::scenarios {
 
-/// Thrown with every validation message of a file (one per line in what()).
-class ScenarioError : public std::runtime_error {
- public:
-  explicit ScenarioError(std::vector<std::string> messages);
-  const std::vector<std::string>& messages() const { return messages_; }
-
- private:
-  std::vector<std::string> messages_;
-};
-
 /// Loads path; relative scene paths are resolved against the file's folder, then against
-/// models_dir. Throws ScenarioError on any invalid, unknown, missing or out-of-range field.
+/// models_dir. Throws ScenarioError (multi_message_error.hpp) on any invalid, unknown, missing or
+/// out-of-range field.
 Scenario loadScenario(const std::string& path, const std::string& models_dir);
 
 /// The same from text (name stands in for the file in messages); for tests and sweeps.

@@ -4,20 +4,17 @@
 #pragma once
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "aerobull/scenarios/multi_message_error.hpp"
 
 namespace aerobull::scenarios::sweep {
 
 /// Anything that keeps a Slurm sweep from completing; one line per problem.
-class SlurmError : public std::runtime_error {
+class SlurmError : public MultiMessageError {
  public:
-  explicit SlurmError(std::vector<std::string> messages);
-  const std::vector<std::string>& messages() const { return messages_; }
-
- private:
-  std::vector<std::string> messages_;
+  using MultiMessageError::MultiMessageError;
 };
 
 /// What the job script needs; paths absolute (tasks may start in another folder).

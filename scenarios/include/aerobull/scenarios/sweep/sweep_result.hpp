@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobull/scenarios/multi_message_error.hpp"
 #include "aerobull/scenarios/run_record.hpp"
 #include "aerobull/scenarios/sweep/grid.hpp"
 
@@ -52,13 +53,9 @@ SweepHeader headerOf(const Grid& grid, const std::string& model_hash);
 std::vector<int> shardIndices(int points_total, int shard, int shards);
 
 /// Thrown by merging and shard reading: one line per problem.
-class MergeError : public std::runtime_error {
+class MergeError : public MultiMessageError {
  public:
-  explicit MergeError(std::vector<std::string> messages);
-  const std::vector<std::string>& messages() const { return messages_; }
-
- private:
-  std::vector<std::string> messages_;
+  using MultiMessageError::MultiMessageError;
 };
 
 struct Shard {

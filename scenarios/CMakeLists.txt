@@ -11,6 +11,8 @@ add_library(aerobull_scenario_core
   src/metrics.cpp
   src/outputs.cpp
   src/phase_metrics_json.cpp
+  src/process.cpp
+  src/gnuplot.cpp
   src/plots.cpp
   src/golden.cpp
 )

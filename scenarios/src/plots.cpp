@@ -1,18 +1,11 @@
 #include "aerobull/scenarios/plots.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
-#include "aerobull/scenarios/outputs.hpp"
-
-extern char** environ;
+#include "aerobull/scenarios/gnuplot.hpp"
 
 namespace aerobull::scenarios {
 namespace {
@@ -95,28 +88,6 @@ std::string forcePlot(const Scenario& scenario, const RunRecord& record, const s
 
 }  // namespace
 
-int runProgram(const std::vector<std::string>& argv, const std::string& log_path) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string sink = log_path.empty() ? "/dev/null" : log_path;
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, sink.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& scenario,
                                     const RunRecord& record) {
   const fs::path dir(out_dir);
@@ -128,30 +99,13 @@ std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& 
       {"push.png", ""}, {"rotors.png", ""}, {"attitude.png", ""}, {"force_vs_delta_p.png", ""}};
   std::vector<std::string> written;
   for (const Plot& p : plots) {
-    const fs::path final_png = dir / p.file;
-    const fs::path tmp_png = dir / ("." + p.file + ".tmp.png");
-    std::string script;
-    if (p.file == "push.png") script = pushPlot(csv, tmp_png.string());
-    if (p.file == "rotors.png") script = rotorsPlot(csv, tmp_png.string());
-    if (p.file == "attitude.png") script = attitudePlot(csv, tmp_png.string());
-    if (p.file == "force_vs_delta_p.png") script = forcePlot(scenario, record, tmp_png.string());
-    const fs::path script_path = dir / ("." + p.file + ".gp");
-    writeFileAtomically(script_path.string(), script);
-    const fs::path log = dir / ("." + p.file + ".log");
-    const int rc = runProgram({"gnuplot", script_path.string()}, log.string());
-    std::error_code ec;
-    fs::remove(script_path, ec);
-    if (rc == 127)
-      throw std::runtime_error(
-          "plots: gnuplot not found on PATH (scripts/setup installs gnuplot-nox)");
-    if (rc != 0) {
-      throw std::runtime_error("plots: gnuplot failed on " + p.file + " (exit " +
-                               std::to_string(rc) + "), see " + log.string());
-    }
-    fs::remove(log, ec);
-    fs::rename(tmp_png, final_png, ec);
-    if (ec) throw std::runtime_error(final_png.string() + ": cannot rename into place");
-    written.push_back(final_png.string());
+    drawWithGnuplot(out_dir, p.file, [&](const std::string& tmp_png) {
+      if (p.file == "push.png") return pushPlot(csv, tmp_png);
+      if (p.file == "rotors.png") return rotorsPlot(csv, tmp_png);
+      if (p.file == "attitude.png") return attitudePlot(csv, tmp_png);
+      return forcePlot(scenario, record, tmp_png);
+    });
+    written.push_back((dir / p.file).string());
   }
   return written;
 }

@@ -7,14 +7,12 @@
 #include <sstream>
 #include <thread>
 
-#include "aerobull/scenarios/plots.hpp"
+#include "aerobull/scenarios/process.hpp"
 
 namespace aerobull::scenarios::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kNotFound = 127;  // runProgram: the program could not be started
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path);
@@ -86,7 +84,7 @@ std::string sbatchScript(const SlurmJob& job) {
 
 std::string submitJob(const std::string& script_path, const std::string& log_path) {
   const int rc = runProgram({"sbatch", "--parsable", script_path}, log_path);
-  if (rc == kNotFound) {
+  if (rc == kProgramNotFound) {
     throw SlurmError(
         {"slurm: sbatch not found on PATH (install slurm-client, or run the sweep "
          "without --slurm)"});
@@ -110,7 +108,8 @@ void waitForJob(const std::string& job_id, const std::string& scratch_dir, doubl
   // sbatch --wait polls at 2, 8, 32 s; a short fixed interval ends the wait with the job
   for (;;) {
     const int rc = runProgram({"squeue", "-h", "-j", job_id, "-o", "%T"}, out);
-    if (rc == kNotFound) throw SlurmError({"slurm: squeue not found on PATH (slurm-client)"});
+    if (rc == kProgramNotFound)
+      throw SlurmError({"slurm: squeue not found on PATH (slurm-client)"});
     const std::vector<std::string> states = lines(readAll(out));
     // a finished job leaves the queue: no lines, or "Invalid job id" once slurmctld forgot it
     if (rc != 0 || states.empty()) break;

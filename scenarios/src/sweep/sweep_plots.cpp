@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "aerobull/scenarios/gnuplot.hpp"
 #include "aerobull/scenarios/outputs.hpp"
-#include "aerobull/scenarios/plots.hpp"
 #include "aerobull/scenarios/sweep/sweep_outputs.hpp"
 
 namespace aerobull::scenarios::sweep {
@@ -57,29 +57,6 @@ std::string factorScript(const SweepResults& results, const std::string& png) {
   return g.str();
 }
 
-void draw(const fs::path& dir, const std::string& file, const std::string& script_text) {
-  const fs::path tmp_png = dir / ("." + file + ".tmp.png");
-  const fs::path script = dir / ("." + file + ".gp");
-  const fs::path log = dir / ("." + file + ".log");
-  writeFileAtomically(script.string(), script_text);
-  const int rc = runProgram({"gnuplot", script.string()}, log.string());
-  std::error_code ec;
-  fs::remove(script, ec);
-  if (rc == 127) {
-    fs::remove(log, ec);
-    throw std::runtime_error(
-        "plots: gnuplot not found on PATH (scripts/setup installs gnuplot-nox)");
-  }
-  if (rc != 0) {
-    fs::remove(tmp_png, ec);
-    throw std::runtime_error("plots: gnuplot failed on " + file + " (exit " + std::to_string(rc) +
-                             "), see " + log.string());
-  }
-  fs::remove(log, ec);
-  fs::rename(tmp_png, dir / file, ec);
-  if (ec) throw std::runtime_error((dir / file).string() + ": cannot rename into place");
-}
-
 }  // namespace
 
 std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results) {
@@ -95,11 +72,12 @@ std::vector<std::string> writeSweepPlots(const std::string& out_dir, const Sweep
   };
   std::vector<std::string> written;
   for (const MapSpec& m : maps) {
-    draw(dir, m.file, mapScript(m, results, (dir / ("." + m.file + ".tmp.png")).string()));
+    drawWithGnuplot(dir.string(), m.file,
+                    [&](const std::string& tmp_png) { return mapScript(m, results, tmp_png); });
     written.push_back((dir / m.file).string());
   }
-  draw(dir, "force_factor.png",
-       factorScript(results, (dir / ".force_factor.png.tmp.png").string()));
+  drawWithGnuplot(dir.string(), "force_factor.png",
+                  [&](const std::string& tmp_png) { return factorScript(results, tmp_png); });
   written.push_back((dir / "force_factor.png").string());
   return written;
 }

@@ -17,8 +17,4 @@ namespace aerobull::scenarios {
 std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& scenario,
                                     const RunRecord& record);
 
-/// Runs a program with an argument vector (no shell), waits, returns its exit status
-/// (127 when it cannot be started). stdout/stderr go to log_path when given.
-int runProgram(const std::vector<std::string>& argv, const std::string& log_path = "");
-
 }  // namespace aerobull::scenarios

@@ -16,7 +16,7 @@ phases:
   - {name: push_0.8, duration_s: 15, settle_s: 7, delta_p_m: 0.8}
   - {name: push_1.0, duration_s: 15, settle_s: 7, delta_p_m: 1.0}
   - {name: push_1.2, duration_s: 15, settle_s: 7, delta_p_m: 1.2}
-# ../shared/reference/aerobull_paper.yaml, experiments.case1
+# the paper, Case 1 (forces and rotor speed ratios it reports)
 paper_points:
   - {phase: contact, delta_p_m: 0.6, force_N: 13, behaviour: "stable contact"}
   - {phase: plate_forward, delta_p_m: 0.6, force_N: 13, behaviour: "~13 N while the plate moves, attitude held"}

@@ -12,7 +12,7 @@ phases:
   - {name: push_0.4, duration_s: 15, settle_s: 7, delta_p_m: 0.4, plate_m: 0.0}
   - {name: push_0.6, duration_s: 15, settle_s: 7, delta_p_m: 0.6}
   - {name: push_0.8, duration_s: 15, settle_s: 7, delta_p_m: 0.8}
-# ../shared/reference/aerobull_paper.yaml, experiments.case2
+# the paper, Case 2 (forces and rotor speed ratios it reports)
 paper_points:
   - {phase: push_0.4, delta_p_m: 0.4, force_N: 10, behaviour: "stable, more oscillation than case 1"}
   - {phase: push_0.6, delta_p_m: 0.6, force_N: 13, behaviour: "explicit oscillations"}

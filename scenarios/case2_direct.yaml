@@ -10,6 +10,6 @@ phases:
   - {name: approach, duration_s: 5, settle_s: 4, waypoint_m: [0.5, 0.0, 1.0]}
   - {name: standoff, duration_s: 5, settle_s: 4, waypoint_m: [1.0, 0.0, 1.0]}
   - {name: push_1.0_direct, duration_s: 15, settle_s: 7, delta_p_m: 1.0, plate_m: 0.0}
-# ../shared/reference/aerobull_paper.yaml, experiments.case2 (no force reported)
+# the paper, Case 2 (no force reported)
 paper_points:
   - {phase: push_1.0_direct, delta_p_m: 1.0, behaviour: "unstable after contact"}

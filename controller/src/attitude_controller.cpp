@@ -28,8 +28,8 @@ AttitudeController::Output AttitudeController::update(
   // integral with anti-windup: clamp each axis so that |K_I e_I| stays within the torque limit
   e_I_ += std::max(dt_s, 0.0) * (out.e_w + gains_.c2_1_s * out.e_R);
   for (int i = 0; i < 3; ++i) {
-    if (gains_.KI_Nm_s[i] > 0.0) {
-      const double bound = gains_.integral_torque_limit_Nm / gains_.KI_Nm_s[i];
+    if (gains_.KI_Nm_per_rad[i] > 0.0) {
+      const double bound = gains_.integral_torque_limit_Nm / gains_.KI_Nm_per_rad[i];
       e_I_[i] = std::clamp(e_I_[i], -bound, bound);
     } else {
       e_I_[i] = 0.0;  // an axis without integral gain must not store a state it never uses
@@ -41,7 +41,8 @@ AttitudeController::Output AttitudeController::update(
   const Eigen::Matrix3d R_rel = R_WB.transpose() * R_WB_desired;
   const Eigen::Vector3d tracking = I_kgm2 * (skew(w_B) * R_rel * w_desired - R_rel * dw_desired);
   out.torque_B = -gains_.KR_Nm.cwiseProduct(out.e_R) - gains_.Kw_Nm_s.cwiseProduct(out.e_w) -
-                 gains_.KI_Nm_s.cwiseProduct(e_I_) + w_B.cross(I_kgm2 * w_B) + G_ang_Nm - tracking;
+                 gains_.KI_Nm_per_rad.cwiseProduct(e_I_) + w_B.cross(I_kgm2 * w_B) + G_ang_Nm -
+                 tracking;
   return out;
 }
 

@@ -29,6 +29,9 @@ constexpr double kHorizontalMax_m = 20.0, kHeightMin_m = 0.2, kHeightMax_m = 10.
 constexpr double kGainMax = 1000.0;
 constexpr double kLatencyMax_s = 0.1;
 constexpr double kFrictionMax = 3.0;
+// the integral gain's key before it carried its unit (N m/rad); a file using it gets an error
+// naming the new key, not a silent default
+constexpr const char* kRenamedKI = "KI_Nm_s";
 constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
 // 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
 constexpr double kEeDampingMax_N_s_m = 1e4;
@@ -155,7 +158,7 @@ class Reader : public YamlDiagnostics {
 void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& params) {
   if (!r.isMap(n, "controller")) return;
   r.checkKeys(n, "controller",
-              {"K_N_m", "D_N_s_m", "KR_Nm", "Kw_Nm_s", "KI_Nm_s", "c2_1_s",
+              {"K_N_m", "D_N_s_m", "KR_Nm", "Kw_Nm_s", "KI_Nm_per_rad", kRenamedKI, "c2_1_s",
                "integral_torque_limit_Nm", "plate_limit_m"});
   controller::ControlGains& g = params.gains;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), top = Eigen::Vector3d::Constant(kGainMax);
@@ -164,7 +167,11 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
   if (auto v = r.vector3(n, "controller", "D_N_s_m", tiny, top, false)) g.D_N_s_m = *v;
   if (auto v = r.vector3(n, "controller", "KR_Nm", tiny, top, false)) g.KR_Nm = *v;
   if (auto v = r.vector3(n, "controller", "Kw_Nm_s", tiny, top, false)) g.Kw_Nm_s = *v;
-  if (auto v = r.vector3(n, "controller", "KI_Nm_s", zero, top, false)) g.KI_Nm_s = *v;
+  if (auto v = r.vector3(n, "controller", "KI_Nm_per_rad", zero, top, false)) g.KI_Nm_per_rad = *v;
+  if (n[kRenamedKI].IsDefined()) {
+    r.error(n[kRenamedKI], std::string("controller.") + kRenamedKI,
+            "renamed to KI_Nm_per_rad (the integral gain is N m per rad of e_I)", "");
+  }
   if (auto v = r.number(n, "controller", "c2_1_s", 0.0, kGainMax, false)) g.c2_1_s = *v;
   if (auto v = r.number(n, "controller", "integral_torque_limit_Nm", 0.0, 10.0, false)) {
     g.integral_torque_limit_Nm = *v;

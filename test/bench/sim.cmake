@@ -1,4 +1,4 @@
-# Steps per second of MuJoCo alone, the plant and the closed loop (issue 3); scripts/bench
+# Steps per second of MuJoCo alone, the plant and the closed loop; scripts/bench
 # sets them against mujoco-testspeed on the same scene.
 if(TARGET aerobull_sim)
   add_executable(sim_benchmark sim_benchmark.cpp)

@@ -1,4 +1,4 @@
-// Speed of the plant (issue 3 benchmark): raw mj_step on the shipped scene (what
+// Speed of the plant: raw mj_step on the shipped scene (what
 // mujoco-testspeed measures), the plant's step (actuator and estimator models, checks), and the
 // closed loop with the controller, in free flight and pushing on the wall. Counters:
 // physics_steps_per_s and the real-time factor rtf (simulated s per wall-clock s).

@@ -80,7 +80,7 @@ class SingleAxisLyapunov : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SingleAxisLyapunov, EnergyNeverGrowsAndErrorVanishes) {
   ControlGains gains;
-  gains.KI_Nm_s.setZero();  // the PD part is what the Lyapunov function certifies
+  gains.KI_Nm_per_rad.setZero();  // the PD part is what the Lyapunov function certifies
   const Case c = GetParam();
   const Eigen::Matrix3d R0 =
       Eigen::AngleAxisd(c.angle_deg * kDeg, Eigen::Vector3d::Unit(c.axis)).toRotationMatrix();

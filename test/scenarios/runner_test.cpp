@@ -42,7 +42,7 @@ TEST(Runner, FlipIsDetectedAndEndsTheRun) {
   // an attitude loop with the wrong sign: the estimator noise seeds an error that grows
   // exponentially, so the vehicle turns over within a second or two
   s.controller.gains.KR_Nm.setConstant(-5.0);
-  s.controller.gains.KI_Nm_s.setZero();
+  s.controller.gains.KI_Nm_per_rad.setZero();
   s.initial.position_W_m.z() = 3.0;
   s.phases[0].waypoint_W_m->z() = 3.0;
   const RunResult r = runScenario(s);

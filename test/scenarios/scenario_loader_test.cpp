@@ -110,5 +110,26 @@ TEST(ScenarioLoader, SeveralErrorsAreAllReported) {
   EXPECT_EQ(errorsOf(y).size(), 2u);
 }
 
+TEST(ScenarioLoader, TheOldIntegralGainKeyNamesItsNewName) {
+  expectOneError(variant("phases:", "controller: {KI_Nm_s: [0, 3, 0.5]}\nphases:"),
+                 "3: controller.KI_Nm_s", "renamed to KI_Nm_per_rad");
+}
+
+TEST(ScenarioLoader, EeModelOptionsReachTheModelOptionsStruct) {
+  const Scenario s = parseScenario(
+      variant("phases:",
+              "plant: {ee_friction: 0.8, ee_stiffness_N_m: 2000, ee_damping_N_s_m: 30}\n"
+              "phases:"),
+      "s.yaml", kScenarios, kModels);
+  ASSERT_TRUE(s.plant.model.ee_friction && s.plant.model.ee_stiffness_N_m &&
+              s.plant.model.ee_damping_N_s_m);
+  EXPECT_DOUBLE_EQ(*s.plant.model.ee_friction, 0.8);
+  EXPECT_DOUBLE_EQ(*s.plant.model.ee_stiffness_N_m, 2000.0);
+  EXPECT_DOUBLE_EQ(*s.plant.model.ee_damping_N_s_m, 30.0);
+  EXPECT_FALSE(s.plant.model.wall.has_value());  // Scenario::wall is the one wall pose
+  expectOneError(variant("phases:", "plant: {ee_damping_N_s_m: -1}\nphases:"),
+                 "3: plant.ee_damping_N_s_m", "out of range");
+}
+
 }  // namespace
 }  // namespace aerobull::scenarios

@@ -23,7 +23,7 @@ using controller::kPi;
 using controller::kRadToDeg;
 
 // ---- budgets ----------------------------------------------------------------------------
-/// Hover (issue 3): 10 s within 1 cm and 0.5 deg with motor lag on.
+/// Hover: 10 s within 1 cm and 0.5 deg with motor lag on.
 constexpr double kHoverDuration_s = 10.0;
 constexpr double kHoverPositionBudget_m = 0.01;
 constexpr double kHoverAttitudeBudget_deg = 0.5;
@@ -40,7 +40,7 @@ constexpr double kStepSettledBudget_m = 0.01;
 constexpr double kYawStep_rad = kPi / 4.0;
 constexpr double kYawStepDuration_s = 20.0;
 constexpr double kYawResidualFactor = 2.0;
-/// Contact (issue 3): the normal force equals the commanded push along the wall normal to 2 %.
+/// Contact: the normal force equals the commanded push along the wall normal to 2 %.
 constexpr double kContactForceRelativeBudget = 0.02;
 
 // ---- the prediction from the gains ------------------------------------------------------
@@ -70,7 +70,7 @@ ReducedLoop yawLoop(const PlantConfig& config, const controller::ControllerParam
   loop.inertia = params.vehicle.inertia.bzz_kgm2;
   loop.K = params.gains.KR_Nm.z();
   loop.D = params.gains.Kw_Nm_s.z();
-  loop.K_I = params.gains.KI_Nm_s.z();
+  loop.K_I = params.gains.KI_Nm_per_rad.z();
   loop.c2_1_s = params.gains.c2_1_s;
   loop.integral_limit = params.gains.integral_torque_limit_Nm;
   loop.sine_error = true;  // e_R of a rotation by e about z_B is sin(e) e3
@@ -178,7 +178,7 @@ TEST(ClosedLoop, PushingOnTheWallReadsTheCommandedForce) {
     if (loop.plant.eeContact().in_contact) x_contact = loop.plant.trueState().p_WB_W.x();
   }
 
-  // push: setpoint delta_p behind the contact point (issue 4's definition), ramped, then held
+  // push: setpoint delta_p behind the contact point (README, "delta_p"), ramped, then held
   const double delta_p_m = 0.6;
   while (ref.p_W.x() < x_contact + delta_p_m) {
     ref.p_W.x() = std::min(ref.p_W.x() + approach_speed_m_s * step_s, x_contact + delta_p_m);

@@ -1,5 +1,5 @@
 // The model loads without warnings and carries the names and joints other tools rely on
-// (../shared/DESIGN.md); loading problems give one clear line naming the file.
+// (sim/model_names.hpp); loading problems give one clear line naming the file.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Moving the shifting-mass plate 0 -> 0.18 m in hover (issue 3): the CoM walks forward by
+// Moving the shifting-mass plate 0 -> 0.18 m in hover: the CoM walks forward by
 // d = (m_S/m) l = 5.2 cm, the controller's G_ang(l) and I(l) follow the measured l, and the
 // attitude stays within 2 deg throughout. Slow: the XL430 lead-screw drive moves 1 mm/s.
 #include <gtest/gtest.h>

@@ -105,7 +105,7 @@ const std::vector<ParameterSpec>& specs() {
       {"D_N_s_m", Kind::kVector3, section("controller", "D_N_s_m")},
       {"KR_Nm", Kind::kVector3, section("controller", "KR_Nm")},
       {"Kw_Nm_s", Kind::kVector3, section("controller", "Kw_Nm_s")},
-      {"KI_Nm_s", Kind::kVector3, section("controller", "KI_Nm_s")},
+      {"KI_Nm_per_rad", Kind::kVector3, section("controller", "KI_Nm_per_rad")},
       {"wall_inclination_deg", Kind::kNumber, section("wall", "inclination_deg")},
       {"seed", Kind::kSeed, [](YAML::Node&, const std::string&, const Context&) {}},
   };
@@ -424,7 +424,11 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   };
   auto specOf = [&](const YAML::Node& key, const std::string& field) -> const ParameterSpec* {
     const ParameterSpec* spec = findSpec(key.as<std::string>());
-    if (!spec) r.error(key, field, "unknown parameter", joinNames(sweepParameterNames()));
+    if (!spec && key.as<std::string>() == "KI_Nm_s") {
+      r.error(key, field, "renamed to KI_Nm_per_rad (the integral gain is N m per rad of e_I)", "");
+    } else if (!spec) {
+      r.error(key, field, "unknown parameter", joinNames(sweepParameterNames()));
+    }
     return spec;
   };
   auto addColumn = [&](const std::string& col) {

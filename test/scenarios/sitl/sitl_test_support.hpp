@@ -19,10 +19,10 @@ inline Scenario hoverScenario() {
   return loadScenario(source + "/scenarios/case1.yaml", models ? models : source + "/models");
 }
 
-/// The plate target of issue 6 [m].
+/// The plate target of the SITL plate-travel test [m].
 inline constexpr double kPlateTarget_m = 0.1;
 
-/// Hover budgets: the pure simulation's (issue 3, test/sim closed_loop_test: 1 cm, and 2 deg
+/// Hover budgets: the pure simulation's (test/sim/closed_loop_test.cpp: 1 cm, and 2 deg
 /// while the plate moves, plate_shift_test). What SITL adds is small against them: the rotor
 /// commands pass float32 (7 digits of Omega^2), the tilt is quantised to one AX-12A tick
 /// (0.29 deg, and alpha* = 0 in hover is tick 512 exactly), the plate to 0.24 um, the servo

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A real Slurm run of a small sweep: starts a single-node Slurm on localhost from a temporary
-# folder (../shared/SLURM_LOCAL.md: no systemd, nothing under /etc), runs the 5-point test grid
+# folder (no systemd, nothing under /etc), runs the 5-point test grid
 # with `--slurm --wait` as a 3-task array, compares it byte for byte with a local run, checks
 # that a failing task is reported with its log, and stops every daemon it started by PID.
 # Exit 77 (ctest SKIP_RETURN_CODE) only where Slurm cannot start here.

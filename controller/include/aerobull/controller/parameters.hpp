@@ -1,5 +1,5 @@
-// Vehicle and controller parameters as plain structs. The defaults are the paper's values
-// (../shared/reference/aerobull_paper.yaml); models/MODEL_CARD.md lists each with its source.
+// Vehicle and controller parameters as plain structs. The defaults are the paper's values;
+// models/MODEL_CARD.md lists each with its source.
 #pragma once
 
 #include <Eigen/Core>
@@ -61,14 +61,17 @@ inline double maxRotorSpeed_rad_s(const VehicleMass& mass, const RotorParams& ro
 }
 
 /// Gains of the paper's Table "Control Parameters". K and D act in the world frame on O_B;
-/// K_R, K_w, K_I in the body frame.
+/// K_R, K_w, K_I in the body frame. Names carry the gain's unit, output unit over error unit:
+/// K_N_m is N per m of position error, D_N_s_m N s per m, KR_Nm N m per rad of e_R (whose
+/// entries are small-angle radians), Kw_Nm_s N m s per rad, KI_Nm_per_rad N m per rad of the
+/// integral e_I = int(e_w + c2 e_R) dt, which is in rad.
 struct ControlGains {
-  Eigen::Vector3d K_N_m{22.0, 22.0, 80.0};    ///< impedance stiffness [N/m]
-  Eigen::Vector3d D_N_s_m{10.0, 10.0, 45.0};  ///< impedance damping [N s/m]
-  Eigen::Vector3d KR_Nm{5.0, 5.0, 3.0};       ///< attitude gain on e_R [N m]
-  Eigen::Vector3d Kw_Nm_s{1.0, 1.4, 0.25};    ///< angular-rate gain on e_w [N m s/rad]
-  Eigen::Vector3d KI_Nm_s{0.0, 3.25, 0.5};    ///< integral gain on e_I [N m / (rad)]
-  double c2_1_s = 0.8;                        ///< weight of e_R in the integral [1/s]
+  Eigen::Vector3d K_N_m{22.0, 22.0, 80.0};        ///< impedance stiffness [N/m]
+  Eigen::Vector3d D_N_s_m{10.0, 10.0, 45.0};      ///< impedance damping [N s/m]
+  Eigen::Vector3d KR_Nm{5.0, 5.0, 3.0};           ///< attitude gain on e_R [N m]
+  Eigen::Vector3d Kw_Nm_s{1.0, 1.4, 0.25};        ///< angular-rate gain on e_w [N m s/rad]
+  Eigen::Vector3d KI_Nm_per_rad{0.0, 3.25, 0.5};  ///< integral gain on e_I [N m/rad]
+  double c2_1_s = 0.8;                            ///< weight of e_R in the integral [1/s]
   /// Anti-windup: each axis of the integral term K_I e_I is bounded to this torque [N m].
   /// Chosen as 1.0 N m, about 60 % of the largest gravity torque the plate makes at
   /// l_max = 0.18 m (m_S g l_max = 1.59 N m), which the feed-forward G_ang already cancels: the

@@ -1,4 +1,4 @@
-// Names of the model's public interface (../shared/DESIGN.md, "Names that other tools rely on").
+// Names of the model's public interface (models/MODEL_CARD.md describes the model they name).
 // Scripts, plots, the renderer and the tests look these up; they are defined once, here.
 #pragma once
 

@@ -122,9 +122,9 @@ TEST(ModelCheck, FaithfulReprintPasses) {
   // the base's I_xx printed with one more digit, inside half a unit of the MJCF's last digit
   const std::string text =
       replaceOnce(readText(shippedUrdf()), "ixx=\"0.0276970\"", "ixx=\"0.02769704\"");
-  for (const CheckRow& r : checkAgainstShippedMjcf(*readUrdfString(text, "reprint"))) {
-    EXPECT_TRUE(r.ok) << r.quantity;
-  }
+  const std::vector<CheckRow> rows = checkAgainstShippedMjcf(*readUrdfString(text, "reprint"));
+  ASSERT_FALSE(rows.empty()) << "the check compared nothing";
+  for (const CheckRow& r : rows) EXPECT_TRUE(r.ok) << r.quantity;
 }
 
 }  // namespace

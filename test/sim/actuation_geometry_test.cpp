@@ -3,6 +3,9 @@
 // tilts over the whole range and for arbitrary vehicle poses.
 #include <gtest/gtest.h>
 
+#include <ostream>
+#include <string>
+
 #include <Eigen/Geometry>
 
 #include "aerobull/controller/allocation.hpp"
@@ -20,9 +23,13 @@ using controller::kDegToRad;
 using test::kGeometryTolerance;
 
 struct Pose {
+  const char* name;  ///< the test's name in ctest's list
   double tilt_deg;
   Eigen::Matrix3d R_WB;
 };
+
+// what gtest (and so ctest's list) prints for a parameter
+void PrintTo(const Pose& pose, std::ostream* os) { *os << pose.name; }
 
 class ActuationGeometry : public ::testing::TestWithParam<Pose> {};
 
@@ -67,14 +74,18 @@ TEST_P(ActuationGeometry, MujocoWrenchPerUnitThrustEqualsAllocationColumn) {
 
 Eigen::Matrix3d someAttitude() { return controller::rotationFromRollPitchYaw(0.3, -0.2, 1.1); }
 
-INSTANTIATE_TEST_SUITE_P(TiltsAndPoses, ActuationGeometry,
-                         ::testing::Values(Pose{0.0, Eigen::Matrix3d::Identity()},
-                                           Pose{30.0, Eigen::Matrix3d::Identity()},
-                                           Pose{-30.0, Eigen::Matrix3d::Identity()},
-                                           Pose{90.0, Eigen::Matrix3d::Identity()},
-                                           Pose{-90.0, Eigen::Matrix3d::Identity()},
-                                           Pose{17.0, someAttitude()},
-                                           Pose{-65.0, someAttitude()}));
+INSTANTIATE_TEST_SUITE_P(
+    TiltsAndPoses, ActuationGeometry,
+    ::testing::Values(Pose{"Level_Tilt0", 0.0, Eigen::Matrix3d::Identity()},
+                      Pose{"Level_Tilt30", 30.0, Eigen::Matrix3d::Identity()},
+                      Pose{"Level_TiltMinus30", -30.0, Eigen::Matrix3d::Identity()},
+                      Pose{"Level_Tilt90", 90.0, Eigen::Matrix3d::Identity()},
+                      Pose{"Level_TiltMinus90", -90.0, Eigen::Matrix3d::Identity()},
+                      Pose{"Rotated_Tilt17", 17.0, someAttitude()},
+                      Pose{"Rotated_TiltMinus65", -65.0, someAttitude()}),
+    [](const ::testing::TestParamInfo<Pose>& param_info) {
+      return std::string(param_info.param.name);
+    });
 
 TEST(ActuationGeometry, RotorSitesArePairCentresOnTheHingeAxis) {
   const controller::VehicleGeometry geometry;

@@ -5,19 +5,23 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_library(aerobull_scenario_core
+  src/multi_message_error.cpp
   src/scenario_loader.cpp
   src/reference_generator.cpp
   src/metrics.cpp
   src/outputs.cpp
+  src/phase_metrics_json.cpp
+  src/process.cpp
+  src/gnuplot.cpp
   src/plots.cpp
   src/golden.cpp
-  src/phase_metrics_json.cpp
+  src/oscillation_json.cpp
 )
 add_library(aerobull::scenario_core ALIAS aerobull_scenario_core)
 target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       aerobull_analysis  # the per-phase statistics, oscillation, verdict
-                      nlohmann_json::nlohmann_json  # phase_metrics_json.hpp
+                      nlohmann_json::nlohmann_json  # oscillation_json.hpp
                       PRIVATE yaml-cpp aerobull_warnings
                               aerobull::sim)  # the plant options' physical bounds
 

@@ -1,58 +1,79 @@
-#include "aerobull/scenarios/phase_metrics_json.hpp"
+#include "phase_metrics_json.hpp"
 
-#include <nlohmann/json.hpp>
+#include "aerobull/scenarios/oscillation_json.hpp"
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace aerobull::scenarios {
-namespace {
 
-// JSON has no NaN: a figure not measured is null
-nlohmann::ordered_json number6(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(std::round(v * 1e6) / 1e6) : nullptr;
+using nlohmann::ordered_json;
+
+ordered_json roundedToMicro(double v) {
+  return std::isfinite(v) ? ordered_json(std::round(v * 1e6) / 1e6) : ordered_json(nullptr);
 }
 
-void writeOscillation(nlohmann::ordered_json& j, const char* signal, const char* unit,
-                      const OscillationFigures& o) {
-  const std::string s = signal;
-  j[s + "_oscillation_freq_Hz"] = number6(o.freq_Hz);
-  j[s + "_oscillation_amplitude_" + unit] = number6(o.amplitude);
-  j[s + "_envelope_growth_per_s"] = number6(o.envelope_growth_per_s);
+ordered_json exactOrNull(double v) {
+  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
 
-// `with_shared`: also the fields the original set already has for the settled window
-void writeWindow(nlohmann::ordered_json& j, const WindowFigures& w, bool with_shared) {
-  if (with_shared) {
-    j["samples"] = w.samples;
-    j["force_mean_N"] = number6(w.force_mean_N);
-    j["force_std_N"] = number6(w.force_std_N);
+ordered_json phaseMetricsJson(const PhaseMetrics& p, PhaseJsonPrecision precision) {
+  const auto number = [precision](double v) {
+    return precision == PhaseJsonPrecision::kMicro ? roundedToMicro(v) : exactOrNull(v);
+  };
+  ordered_json r = {{"name", p.name},
+                    {"delta_p_m", number(p.delta_p_m)},
+                    {"l_m", number(p.l_m)},
+                    {"force_mean_N", number(p.force_mean_N)},
+                    {"force_std_N", number(p.force_std_N)},
+                    {"force_max_N", number(p.force_max_N)},
+                    {"omega_ratio_max_back", number(p.omega_ratio_max_back)},
+                    {"omega_ratio_max_front", number(p.omega_ratio_max_front)},
+                    {"attitude_error_max_deg", number(p.attitude_error_max_deg)},
+                    {"contact_fraction", number(p.contact_fraction)},
+                    {"samples", p.samples},
+                    {"completed", p.completed},
+                    {"failure", failureName(p.failure)},
+                    {"stable", p.stable},
+                    {"verdict", p.verdict}};
+  if (precision == PhaseJsonPrecision::kFull) r["push"] = p.push;
+  // summary.json also carries the oscillation figures; sweep records keep the set they read back
+  if (precision == PhaseJsonPrecision::kMicro) writeOscillationFields(r, p);
+  return r;
+}
+
+Failure failureFromName(const std::string& name) {
+  for (Failure f : {Failure::kNone, Failure::kNanState, Failure::kFlip, Failure::kCrash,
+                    Failure::kContactLost, Failure::kSimulatorWarning}) {
+    if (name == failureName(f)) return f;
   }
-  j["force_min_N"] = number6(w.force_min_N);
-  if (with_shared) j["force_max_N"] = number6(w.force_max_N);
-  j["force_p99_N"] = number6(w.force_p99_N);
-  if (with_shared) {
-    j["omega_ratio_max_back"] = number6(w.omega_ratio_max_back);
-    j["omega_ratio_max_front"] = number6(w.omega_ratio_max_front);
-  }
-  j["omega_ratio_p99_back"] = number6(w.omega_ratio_p99_back);
-  j["omega_ratio_p99_front"] = number6(w.omega_ratio_p99_front);
-  j["attitude_error_max_roll_deg"] = number6(w.attitude_error_max_axis_deg[0]);
-  j["attitude_error_max_pitch_deg"] = number6(w.attitude_error_max_axis_deg[1]);
-  j["attitude_error_max_yaw_deg"] = number6(w.attitude_error_max_axis_deg[2]);
-  writeOscillation(j, "force", "N", w.force);
-  writeOscillation(j, "pitch", "deg", w.pitch);
-  writeOscillation(j, "yaw", "deg", w.yaw);
+  throw std::runtime_error("unknown failure '" + name + "'");
 }
 
-}  // namespace
+double numberOrNan(const ordered_json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
 
-void writeOscillationFields(nlohmann::ordered_json& phase, const PhaseMetrics& p) {
-  writeWindow(phase, p.settled, false);
-  phase["oscillation_verdict"] = p.oscillation_verdict;
-  phase["oscillation_verdict_reason"] = p.oscillation_verdict_reason;
-  nlohmann::ordered_json whole;
-  writeWindow(whole, p.whole_phase, true);
-  phase["whole_phase"] = whole;
+PhaseMetrics phaseMetricsFromJson(const ordered_json& j) {
+  PhaseMetrics p;
+  p.name = j.at("name");
+  p.push = j.at("push");
+  p.delta_p_m = numberOrNan(j.at("delta_p_m"));
+  p.l_m = numberOrNan(j.at("l_m"));
+  p.force_mean_N = numberOrNan(j.at("force_mean_N"));
+  p.force_std_N = numberOrNan(j.at("force_std_N"));
+  p.force_max_N = numberOrNan(j.at("force_max_N"));
+  p.omega_ratio_max_back = numberOrNan(j.at("omega_ratio_max_back"));
+  p.omega_ratio_max_front = numberOrNan(j.at("omega_ratio_max_front"));
+  p.attitude_error_max_deg = numberOrNan(j.at("attitude_error_max_deg"));
+  p.contact_fraction = numberOrNan(j.at("contact_fraction"));
+  p.samples = j.at("samples");
+  p.failure = failureFromName(j.at("failure"));
+  p.completed = j.at("completed");
+  p.stable = j.at("stable");
+  p.verdict = j.at("verdict");
+  return p;
 }
 
 }  // namespace aerobull::scenarios

@@ -1,7 +1,5 @@
 #include "phase_metrics_json.hpp"
 
-#include "aerobull/scenarios/oscillation_json.hpp"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,8 +36,6 @@ ordered_json phaseMetricsJson(const PhaseMetrics& p, PhaseJsonPrecision precisio
                     {"stable", p.stable},
                     {"verdict", p.verdict}};
   if (precision == PhaseJsonPrecision::kFull) r["push"] = p.push;
-  // summary.json also carries the oscillation figures; sweep records keep the set they read back
-  if (precision == PhaseJsonPrecision::kMicro) writeOscillationFields(r, p);
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "aerobull/scenarios/outputs.hpp"
+#include "aerobull/scenarios/gnuplot.hpp"
 #include "aerobull/scenarios/plots.hpp"
 
 namespace aerobull::scenarios::calibration {
@@ -309,22 +310,9 @@ std::vector<std::string> writeCalibrationOutputs(
   const fs::path tmp_png = dir / ".convergence.png.tmp.png";
   std::error_code ec;
   if (plots) {
-    const fs::path script = dir / ".convergence.gp";
-    const fs::path log = dir / ".convergence.gnuplot.log";
-    writeFileAtomically(script.string(), convergenceScript(run, tmp_png.string()));
-    const int rc = runProgram({"gnuplot", script.string()}, log.string());
-    fs::remove(script, ec);
-    if (rc != 0) {
-      fs::remove(tmp_png, ec);
-      if (rc == 127) {
-        fs::remove(log, ec);
-        throw std::runtime_error(
-            "plots: gnuplot not found on PATH (scripts/setup installs gnuplot-nox)");
-      }
-      throw std::runtime_error("plots: gnuplot failed on convergence.png (exit " +
-                               std::to_string(rc) + "), see " + log.string());
-    }
-    fs::remove(log, ec);
+    // drawn under the hidden name, renamed with the texts below
+    drawWithGnuplot(dir.string(), tmp_png.filename().string(),
+                    [&run](const std::string& png) { return convergenceScript(run, png); });
   }
   // each text complete in its temporary file before any takes its name
   std::vector<std::string> written;

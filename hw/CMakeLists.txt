@@ -49,3 +49,4 @@ target_include_directories(aerobull_hw PUBLIC
 target_link_libraries(aerobull_hw PUBLIC aerobull::controller aerobull::hw_io
   PRIVATE aerobull_warnings)
 target_compile_features(aerobull_hw PUBLIC cxx_std_17)
+include(${PROJECT_SOURCE_DIR}/cmake/Dds.cmake)

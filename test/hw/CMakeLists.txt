@@ -40,3 +40,7 @@ set(aerobull_sim_SOURCES \"$<TARGET_PROPERTY:aerobull_sim,SOURCES>\")
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_link_check.cmake)
   set_tests_properties(hw_links_the_simulators_controller PROPERTIES LABELS fast)
 endif()
+
+if(TARGET aerobull_hw_dds)
+  add_subdirectory(dds)
+endif()

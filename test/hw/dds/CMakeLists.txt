@@ -6,6 +6,9 @@ aerobull_add_test(NAME hw_dds_offboard_handshake_test SOURCES offboard_handshake
                   LIBS aerobull::hw_dds LABELS fast)
 aerobull_add_test(NAME hw_dds_loopback_test SOURCES dds_loopback_test.cpp
                   LIBS aerobull::hw_dds LABELS fast TIMEOUT 120)
+# not a test: the latency benchmark (README "DDS link")
+add_executable(hw_dds_latency_bench dds_latency_bench.cpp)
+target_link_libraries(hw_dds_latency_bench PRIVATE aerobull::hw_dds aerobull_warnings)
 
 # Interoperability with Eclipse Cyclone DDS (cyclonedds-dev, cyclonedds-tools' idlc): a C
 # program built from the same IDL, in another process. Skipped with a message without Cyclone.

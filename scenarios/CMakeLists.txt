@@ -22,8 +22,7 @@ target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       aerobull_analysis  # the per-phase statistics, oscillation, verdict
                       nlohmann_json::nlohmann_json  # oscillation_json.hpp
-                      PRIVATE yaml-cpp aerobull_warnings
-                              aerobull::sim)  # the plant options' physical bounds
+                      PRIVATE yaml-cpp aerobull_warnings)
 
 if(TARGET aerobull_sim)
   add_library(aerobull_runner src/runner.cpp src/scenario_plant.cpp src/sample_recorder.cpp

@@ -11,11 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "aerobull/sim/estimator_model.hpp"
-#include "aerobull/sim/geometry_offsets.hpp"
-#include "aerobull/sim/plant.hpp"
-#include "aerobull/sim/stick_slip_friction.hpp"
-#include "aerobull/sim/tilt_drive_model.hpp"
+#include "aerobull/sim/plant_option_bounds.hpp"
 #include "yaml_diagnostics.hpp"
 
 namespace aerobull::scenarios {
@@ -221,40 +217,39 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
       r.number(n, "plant", "ee_stiffness_N_m", kEeStiffnessMin_N_m, kEeStiffnessMax_N_m, false);
   p.model.ee_damping_N_s_m =
       r.number(n, "plant", "ee_damping_N_s_m", 0.0, kEeDampingMax_N_s_m, false);
-  const double height = sim::kVerticalOffsetBound_m, offset = sim::kThrustOffsetBound_m;
+  namespace bounds = sim::bounds;
+  const double height = bounds::kVerticalOffset_m, offset = bounds::kThrustOffset_m;
   p.ee_tip_height_m = r.number(n, "plant", "ee_tip_height_m", -height, height, false);
   p.hinge_height_m = r.number(n, "plant", "hinge_height_m", -height, height, false);
   p.back_thrust_offset_m = r.number(n, "plant", "back_thrust_offset_m", -offset, offset, false);
   p.tilt_drive = r.boolean(n, "plant", "tilt_drive");
   using controller::kRadToDeg;
-  using Drive = sim::TiltDriveBounds;
   p.tilt_backlash_deg =
-      r.number(n, "plant", "tilt_backlash_deg", 0.0, Drive::kMaxBacklash_rad * kRadToDeg, false);
+      r.number(n, "plant", "tilt_backlash_deg", 0.0, bounds::kMaxBacklash_rad * kRadToDeg, false);
   p.tilt_compliance_margin_deg = r.number(n, "plant", "tilt_compliance_margin_deg", 0.0,
-                                          Drive::kMaxComplianceMargin_rad * kRadToDeg, false);
+                                          bounds::kMaxComplianceMargin_rad * kRadToDeg, false);
   p.tilt_stiffness_Nm_per_rad =
-      r.number(n, "plant", "tilt_stiffness_Nm_per_rad", Drive::kMinStiffness_Nm_per_rad,
-               Drive::kMaxStiffness_Nm_per_rad, false);
+      r.number(n, "plant", "tilt_stiffness_Nm_per_rad", bounds::kMinTiltStiffness_Nm_per_rad,
+               bounds::kMaxTiltStiffness_Nm_per_rad, false);
   p.mocap_velocity = r.boolean(n, "plant", "mocap_velocity");
-  using Mocap = sim::MocapBounds;
-  p.mocap_rate_Hz =
-      r.number(n, "plant", "mocap_rate_Hz", Mocap::kMinRate_Hz, Mocap::kMaxRate_Hz, false);
-  p.velocity_cutoff_Hz =
-      r.number(n, "plant", "velocity_cutoff_Hz", Mocap::kMinCutoff_Hz, Mocap::kMaxCutoff_Hz, false);
+  p.mocap_rate_Hz = r.number(n, "plant", "mocap_rate_Hz", bounds::kMinMocapRate_Hz,
+                             bounds::kMaxMocapRate_Hz, false);
+  p.velocity_cutoff_Hz = r.number(n, "plant", "velocity_cutoff_Hz", bounds::kMinVelocityCutoff_Hz,
+                                  bounds::kMaxVelocityCutoff_Hz, false);
   p.stick_slip = r.boolean(n, "plant", "stick_slip");
-  using Slip = sim::StickSlipBounds;
-  p.ee_static_friction =
-      r.number(n, "plant", "ee_static_friction", Slip::kMinStatic, Slip::kMaxStatic, false);
-  p.ee_kinetic_friction =
-      r.number(n, "plant", "ee_kinetic_friction", Slip::kMinKinetic, Slip::kMaxStatic, false);
+  p.ee_static_friction = r.number(n, "plant", "ee_static_friction", bounds::kMinStaticFriction,
+                                  bounds::kMaxStaticFriction, false);
+  p.ee_kinetic_friction = r.number(n, "plant", "ee_kinetic_friction", bounds::kMinKineticFriction,
+                                   bounds::kMaxStaticFriction, false);
   if (p.ee_static_friction && p.ee_kinetic_friction &&
       *p.ee_kinetic_friction > *p.ee_static_friction) {
     r.error(n["ee_kinetic_friction"], "plant.ee_kinetic_friction",
             fmt(*p.ee_kinetic_friction) + " is above ee_static_friction",
             "at most ee_static_friction = " + fmt(*p.ee_static_friction));
   }
-  p.rotor_hover_speed_ratio = r.number(n, "plant", "rotor_hover_speed_ratio",
-                                       sim::kMinHoverSpeedRatio, sim::kMaxHoverSpeedRatio, false);
+  p.rotor_hover_speed_ratio =
+      r.number(n, "plant", "rotor_hover_speed_ratio", bounds::kMinHoverSpeedRatio,
+               bounds::kMaxHoverSpeedRatio, false);
 }
 
 Eigen::Vector3d positionLow() { return {-kHorizontalMax_m, -kHorizontalMax_m, kHeightMin_m}; }

@@ -27,10 +27,11 @@ void EstimatorModel::configure(const EstimatorParams& params, double dt_s) {
   if (!ok) {
     throw std::invalid_argument("EstimatorModel: need dt > 0 and latencies, noise levels >= 0");
   }
-  if (params.mocap_velocity && !(params.mocap_rate_Hz >= MocapBounds::kMinRate_Hz &&
-                                 params.mocap_rate_Hz <= MocapBounds::kMaxRate_Hz &&
-                                 params.velocity_filter_cutoff_Hz >= MocapBounds::kMinCutoff_Hz &&
-                                 params.velocity_filter_cutoff_Hz <= MocapBounds::kMaxCutoff_Hz)) {
+  if (params.mocap_velocity &&
+      !(params.mocap_rate_Hz >= bounds::kMinMocapRate_Hz &&
+        params.mocap_rate_Hz <= bounds::kMaxMocapRate_Hz &&
+        params.velocity_filter_cutoff_Hz >= bounds::kMinVelocityCutoff_Hz &&
+        params.velocity_filter_cutoff_Hz <= bounds::kMaxVelocityCutoff_Hz)) {
     throw std::invalid_argument(
         "EstimatorModel: mocap rate must be in [100, 240] Hz and the velocity cut-off in [5, 60] "
         "Hz");

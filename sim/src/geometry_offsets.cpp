@@ -27,9 +27,9 @@ void checkOffset(double offset_m, double bound_m, const char* field) {
 }  // namespace
 
 void applyGeometryOffsets(mjModel* m, mjData* d, const GeometryOffsets& offsets) {
-  checkOffset(offsets.ee_tip_height_m, kVerticalOffsetBound_m, "ee_tip_height_m");
-  checkOffset(offsets.hinge_height_m, kVerticalOffsetBound_m, "hinge_height_m");
-  checkOffset(offsets.back_thrust_offset_m, kThrustOffsetBound_m, "back_thrust_offset_m");
+  checkOffset(offsets.ee_tip_height_m, bounds::kVerticalOffset_m, "ee_tip_height_m");
+  checkOffset(offsets.hinge_height_m, bounds::kVerticalOffset_m, "hinge_height_m");
+  checkOffset(offsets.back_thrust_offset_m, bounds::kThrustOffset_m, "back_thrust_offset_m");
   if (offsets.isZero()) return;
   const int base = bodyId(m, names::kBaseBody);
   const int ee = bodyId(m, names::kEeBody);

@@ -90,10 +90,10 @@ TEST(GeometryOffsets, ThrustOffTheHingeAxisLoadsTheHinge) {
 TEST(GeometryOffsets, RefusesOffsetsBeyondTheAirframe) {
   LoadedVehicle v;
   GeometryOffsets offsets;
-  offsets.ee_tip_height_m = kVerticalOffsetBound_m * 1.01;
+  offsets.ee_tip_height_m = bounds::kVerticalOffset_m * 1.01;
   EXPECT_THROW(applyGeometryOffsets(v.model.get(), v.data.get(), offsets), std::invalid_argument);
   offsets = {};
-  offsets.back_thrust_offset_m = -kThrustOffsetBound_m * 1.01;
+  offsets.back_thrust_offset_m = -bounds::kThrustOffset_m * 1.01;
   EXPECT_THROW(applyGeometryOffsets(v.model.get(), v.data.get(), offsets), std::invalid_argument);
   offsets = {};
   offsets.hinge_height_m = std::nan("");
@@ -204,7 +204,7 @@ TEST(MocapVelocity, HoldsThePoseBetweenSamplesAndRejectsRatesOutOfBounds) {
   s.p_WB_W.x() = 8e-3;
   estimator.push(s);
   EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 8e-3, 1e-15);
-  params.mocap_rate_Hz = MocapBounds::kMaxRate_Hz + 1.0;
+  params.mocap_rate_Hz = bounds::kMaxMocapRate_Hz + 1.0;
   EXPECT_THROW(estimator.configure(params, kDt_s), std::invalid_argument);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aerobull/controller/types.hpp"
+#include "aerobull/sim/plant_option_bounds.hpp"
 
 namespace aerobull::sim {
 
@@ -48,14 +49,6 @@ struct EstimatorParams {
   /// 1-2 Hz vehicle modes by more than 20 deg, above 60 Hz differenced 0.5 mm noise at 120 Hz
   /// exceeds 0.1 m/s.
   double velocity_filter_cutoff_Hz = 20.0;
-};
-
-/// Bounds of the mocap options, one place for the loader and the tests.
-struct MocapBounds {
-  static constexpr double kMinRate_Hz = 100.0;
-  static constexpr double kMaxRate_Hz = 240.0;
-  static constexpr double kMinCutoff_Hz = 5.0;
-  static constexpr double kMaxCutoff_Hz = 60.0;
 };
 
 /// Keeps the recent true states in a fixed ring buffer at the physics rate and returns the

@@ -14,15 +14,9 @@
 
 #include <mujoco/mujoco.h>
 
-namespace aerobull::sim {
+#include "aerobull/sim/plant_option_bounds.hpp"
 
-/// Physical bounds of the heights (models/MODEL_CARD.md, "Vertical geometry"): the airframe is
-/// about 0.1 m tall between the landing-gear top and the rotor plane (the crash hull of the
-/// frame spans z_B in [-0.02, 0.08] m), so no point can be more than 0.1 m from the CoM plane.
-inline constexpr double kVerticalOffsetBound_m = 0.10;
-/// The back motors sit on posts clamped to the 0.02 m hinge tube: their axes can be at most a
-/// few centimetres off the tube's axis.
-inline constexpr double kThrustOffsetBound_m = 0.03;
+namespace aerobull::sim {
 
 /// Heights [m] along z_B of points the controller assumes at z_B = 0. Defaults: the shipped
 /// model (every offset zero).
@@ -44,8 +38,8 @@ struct GeometryOffsets {
 /// by the thrust offset, and shifts the base's CoM down by the moved masses' first moment, so
 /// that the system CoM stays at O_B (the frame the controller and the MODEL_CARD's mass layout
 /// rely on). Then recomputes the model's constants (mj_setConst). Throws std::invalid_argument
-/// for an offset outside its bound or not finite, SimulationError for a model without the
-/// bodies or sites.
+/// for an offset outside its bound (plant_option_bounds.hpp) or not finite, SimulationError for a
+/// model without the bodies or sites.
 void applyGeometryOffsets(mjModel* m, mjData* d, const GeometryOffsets& offsets);
 
 }  // namespace aerobull::sim

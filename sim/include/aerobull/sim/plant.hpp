@@ -35,13 +35,6 @@ namespace aerobull::sim {
 
 /// Everything of the plant that is not in the MJCF. Physical defaults with their sources are in
 /// the member structs and in models/MODEL_CARD.md.
-/// Bounds of the plant's rotor hover speed ratio Omega_hover / Omega_max (PlantConfig::vehicle):
-/// the paper says "approx. 0.5" of the maximum speed; read as a thrust fraction (the PX4
-/// normalised command of a thrust-linear mixer) the same words mean sqrt(0.5) = 0.707 in speed.
-/// 0.75 leaves room for battery sag under the pushing load (models/MODEL_CARD.md, "Rotors").
-inline constexpr double kMinHoverSpeedRatio = 0.5;
-inline constexpr double kMaxHoverSpeedRatio = 0.75;
-
 struct PlantConfig {
   /// The simulated vehicle's rotor coefficients and speed limits (k_t, k_b/k_t, Omega_max from
   /// the hover ratio, Omega_min ratio): by default the paper's, the same the controller uses.

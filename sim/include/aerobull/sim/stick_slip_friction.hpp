@@ -28,13 +28,6 @@ struct StickSlipParams {
   double stick_speed_m_s = 0.001;
 };
 
-/// Bounds of StickSlipParams, one place for the loader and the tests.
-struct StickSlipBounds {
-  static constexpr double kMinStatic = 0.5;
-  static constexpr double kMaxStatic = 2.0;
-  static constexpr double kMinKinetic = 0.3;
-};
-
 /// The tip's friction state and the contact pairs it writes. No allocation after configure().
 class StickSlipFriction {
  public:

@@ -38,14 +38,6 @@ struct TiltDriveParams {
   double stall_torque_Nm = 1.5;
 };
 
-/// Bounds of TiltDriveParams, one place for the scenario loader and the tests.
-struct TiltDriveBounds {
-  static constexpr double kMaxComplianceMargin_rad = 0.0204;
-  static constexpr double kMaxBacklash_rad = 0.0349;
-  static constexpr double kMinStiffness_Nm_per_rad = 2.29;
-  static constexpr double kMaxStiffness_Nm_per_rad = 36.6;
-};
-
 /// The drive's torque law. Pure, no state: the rate limit stays in RateLimitedServo.
 class TiltDrive {
  public:

@@ -17,6 +17,9 @@ namespace {
 constexpr std::string_view kFreePrefix = "free";
 constexpr std::string_view kTrackPrefix = "track:";
 constexpr std::string_view kCameraPrefix = "camera:";
+// the vehicle model's camera that follows it with the wall in view; "track" is its short name
+constexpr std::string_view kTrackingCamera = "tracking";
+constexpr std::string_view kTrackAlias = "track";
 
 // MuJoCo's default free camera stands 1.5 model extents away (mjv_defaultFreeCamera).
 constexpr double kDefaultDistanceExtents = 1.5;
@@ -46,20 +49,29 @@ double parseNumber(const std::string& field, std::string_view what, std::string_
   return value;
 }
 
-std::string modelCameraNames(const mjModel* m) {
-  if (m->ncam == 0) {
-    return "the model has no cameras";
-  }
-  std::string names = "model cameras:";
+// every value --camera accepts for model `m`: its cameras by name, then the generic forms
+std::string validCameraValues(const mjModel* m) {
+  std::string names = "valid --camera values:";
   for (int i = 0; i < m->ncam; ++i) {
     const char* name = mj_id2name(m, mjOBJ_CAMERA, i);
-    names += ' ';
-    names += (name != nullptr && name[0] != '\0') ? name : ("#" + std::to_string(i));
+    if (name != nullptr && name[0] != '\0') {
+      names += ' ';
+      names += name;
+      names += ',';
+    }
   }
-  return names;
+  if (mj_name2id(m, mjOBJ_CAMERA, std::string(kTrackingCamera).c_str()) >= 0) {
+    names += " track (= " + std::string(kTrackingCamera) + "),";
+  }
+  return names + " free, free:X,Y,Z,DIST,AZ_DEG,EL_DEG, track:BODY[,DIST,AZ_DEG,EL_DEG]";
 }
 
 }  // namespace
+
+const char* cameraHelp() {
+  return "tracking (follows the vehicle, wall in view; alias track) | side | overview | free | "
+         "free:X,Y,Z,DIST,AZ_DEG,EL_DEG | track:BODY[,DIST,AZ_DEG,EL_DEG] | a model camera name";
+}
 
 CameraSpec CameraSpec::defaultFree() { return CameraSpec{}; }
 
@@ -96,6 +108,11 @@ CameraSpec parseCameraSpec(std::string_view text) {
   // default free camera
   if (text.empty() || text == kFreePrefix) {
     return CameraSpec::defaultFree();
+  }
+
+  // the one short name that is not a model camera: the vehicle's tracking camera
+  if (text == kTrackAlias) {
+    return CameraSpec::named(std::string(kTrackingCamera));
   }
 
   // free camera with explicit pose
@@ -159,7 +176,7 @@ mjvCamera resolveCamera(const mjModel* m, const CameraSpec& spec) {
       const int id = mj_name2id(m, mjOBJ_CAMERA, spec.name.c_str());
       if (id < 0) {
         throw RenderError("camera '" + spec.name + "' not found in the model (" +
-                          modelCameraNames(m) + ")");
+                          validCameraValues(m) + ")");
       }
       cam.type = mjCAMERA_FIXED;
       cam.fixedcamid = id;

@@ -42,6 +42,43 @@ std::string sizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
 }
 
+// Fills the pixels mjr_render left at the far plane (depth 1, nothing drawn) with a vertical
+// gradient: a full-viewport quad at depth 1 passes GL_LEQUAL exactly there and nowhere else.
+// Fixed-function GL, as MuJoCo 2.2 itself uses; every state touched is restored.
+void drawSky(const std::array<float, 3>& top, const std::array<float, 3>& bottom) {
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glOrtho(0, 1, 0, 1, -1, 1);  // z = -1 maps to window depth exactly 1
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glDisable(GL_LIGHTING);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_BLEND);
+  glDisable(GL_FOG);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glShadeModel(GL_SMOOTH);
+  glBegin(GL_QUADS);
+  glColor3f(bottom[0], bottom[1], bottom[2]);
+  glVertex3f(0, 0, -1);
+  glVertex3f(1, 0, -1);
+  glColor3f(top[0], top[1], top[2]);
+  glVertex3f(1, 1, -1);
+  glVertex3f(0, 1, -1);
+  glEnd();
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopAttrib();
+}
+
 }  // namespace
 
 bool OffscreenRenderer::ModelShape::operator==(const ModelShape& o) const {
@@ -131,7 +168,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderSettings& set
     scene_.flags[mjRND_SKYBOX] = settings_.skybox ? 1 : 0;
     mjv_defaultOption(&option_);
     option_.flags[mjVIS_CONTACTPOINT] = settings_.contact_forces ? 1 : 0;
-    option_.flags[mjVIS_CONTACTFORCE] = settings_.contact_forces ? 1 : 0;
+    // MuJoCo's own arrows scale with the model's mean mass and size; ours are in newtons
+    option_.flags[mjVIS_CONTACTFORCE] = 0;
 
     bottom_up_.resize(Image::bytesFor(settings_.width, settings_.height));
   } catch (...) {
@@ -179,11 +217,17 @@ void OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay*
   if (settings_.rotor_thrust) {
     addThrustArrows(m, d, settings_.thrust, &scene_);
   }
+  if (settings_.contact_forces) {
+    addContactForceArrows(m, d, settings_.contact, &scene_);
+  }
 
   // draw into the offscreen buffer, text panel on top
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
+  if (settings_.sky) {
+    drawSky(settings_.sky_top, settings_.sky_bottom);
+  }
   if (overlay != nullptr) {
     drawOverlay(*overlay, d->time, viewport, context_);
   }

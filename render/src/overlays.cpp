@@ -26,6 +26,13 @@ void appendLine(char* buffer, std::size_t size, std::size_t& used, const char* t
   }
 }
 
+// whether geom `g` belongs to a body tree whose root moves freely (a free joint)
+bool isOnFreeBody(const mjModel* m, int g) {
+  const int root = m->body_rootid[m->geom_bodyid[g]];
+  const int joint = m->body_jntadr[root];
+  return joint >= 0 && m->jnt_type[joint] == mjJNT_FREE;
+}
+
 }  // namespace
 
 Overlay& Overlay::add(const char* label, double value, const char* unit, int decimals) {
@@ -77,7 +84,10 @@ void formatOverlay(const Overlay& overlay, double sim_time_s, char* labels, std:
     appendLine(labels, labels_size, labels_used, v.label != nullptr ? v.label : "");
     const char* unit = v.unit != nullptr ? v.unit : "";
     if (std::isfinite(v.value)) {
-      std::snprintf(line, kLineSize, "%.*f %s", std::max(0, v.decimals), v.value, unit);
+      // a value that rounds to zero shows as 0.000, never -0.000 (a plate at rest)
+      const double shown =
+          std::fabs(v.value) < 0.5 * std::pow(10.0, -std::max(0, v.decimals)) ? 0.0 : v.value;
+      std::snprintf(line, kLineSize, "%.*f %s", std::max(0, v.decimals), shown, unit);
     } else {
       std::snprintf(line, kLineSize, "-- %s", unit);
     }
@@ -98,6 +108,47 @@ void setContactForceArrowScale(mjModel* m, double arrow_m_per_N, double arrow_wi
   if (m->stat.meansize > 0) {
     m->vis.scale.forcewidth = static_cast<float>(arrow_width_m / m->stat.meansize);
   }
+}
+
+int addContactForceArrows(const mjModel* m, const mjData* d, const ContactArrowSettings& settings,
+                          mjvScene* scn) {
+  int added = 0;
+  for (int i = 0; i < d->ncon && scn->ngeom < scn->maxgeom; ++i) {
+    const mjContact& con = d->contact[i];
+    if (con.exclude != 0 || con.efc_address < 0) {
+      continue;  // not a constraint this step: no force
+    }
+    mjtNum force[6];
+    mj_contactForce(m, d, i, force);  // contact frame: force[0] is the normal force
+    const double normal_N = force[0];
+    if (normal_N < settings.min_force_N) {
+      continue;
+    }
+    // frame row 0 is the normal from geom1 to geom2: geom1 pushes geom2 along it. Draw the
+    // push of the free-flying body (the vehicle) on the other geom, shaft on the vehicle's
+    // side, so the arrow is never inside the wall or the floor
+    const mjtNum* normal = con.frame;
+    const double sign = isOnFreeBody(m, con.geom2) && !isOnFreeBody(m, con.geom1) ? -1.0 : 1.0;
+    const mjtNum n[3] = {sign * normal[0], sign * normal[1], sign * normal[2]};
+    const double length_m = normal_N * settings.arrow_m_per_N;
+    const mjtNum* to = con.pos;
+    mjvGeom* geom = scn->geoms + scn->ngeom;
+    mjv_initGeom(geom, mjGEOM_ARROW, nullptr, nullptr, nullptr, settings.rgba.data());
+    mjv_makeConnector(geom, mjGEOM_ARROW, settings.arrow_width_m, to[0] - n[0] * length_m,
+                      to[1] - n[1] * length_m, to[2] - n[2] * length_m, to[0], to[1], to[2]);
+    if (settings.label) {
+      std::snprintf(geom->label, sizeof(geom->label), "%.1f N", normal_N);
+    }
+    geom->category = mjCAT_DECOR;
+    geom->objtype = mjOBJ_UNKNOWN;
+    geom->objid = -1;
+    geom->segid = scn->ngeom;
+    geom->transparent = 0;
+    geom->camdist = 0;
+    ++scn->ngeom;
+    ++added;
+  }
+  return added;
 }
 
 int addThrustArrows(const mjModel* m, const mjData* d, const ThrustArrowSettings& settings,

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -22,7 +23,8 @@ void appendNumber(std::string& out, double v, int decimals) {
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  out += buf;
+  // a value that rounds to zero prints as 0, never "-0.000" (a plate at rest is ~-1e-6 m)
+  out += (buf[0] == '-' && std::strtod(buf, nullptr) == 0.0) ? buf + 1 : buf;
 }
 
 }  // namespace

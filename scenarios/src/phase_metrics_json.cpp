@@ -9,7 +9,8 @@ namespace aerobull::scenarios {
 using nlohmann::ordered_json;
 
 ordered_json roundedToMicro(double v) {
-  return std::isfinite(v) ? ordered_json(std::round(v * 1e6) / 1e6) : ordered_json(nullptr);
+  // + 0.0 turns a -0.0 (a value that rounds to zero from below) into 0.0: never "-0.0"
+  return std::isfinite(v) ? ordered_json(std::round(v * 1e6) / 1e6 + 0.0) : ordered_json(nullptr);
 }
 
 ordered_json exactOrNull(double v) {

@@ -61,17 +61,21 @@ std::string attitudePlot(const std::string& csv, const std::string& png) {
   return g.str();
 }
 
+// Force per push phase against delta_p. The spread of a phase is its min-max range, drawn as
+// a shaded box (its std is a few hundredths of a newton: error bars of it are invisible); the
+// key sits below the axes so it never covers a point, and the paper's points carry their value.
 std::string forcePlot(const Scenario& scenario, const RunRecord& record, const std::string& png) {
+  constexpr double kBoxHalfWidth_m = 0.03;
   std::ostringstream g;
   g << kTerminal << "set output '" << png << "'\n"
-    << "set grid\nset key top left\nset xlabel 'delta_p [m]'\nset ylabel 'pushing force [N]'\n"
-    << "set title 'force vs delta_p: " << scenario.name
+    << "set grid\nset key below horizontal box\nset xlabel 'delta_p [m]'\n"
+    << "set ylabel 'pushing force [N]'\nset title 'force vs delta_p: " << scenario.name
     << "'\nset xrange [0:1.5]\nset yrange [0:*]\n"
     << "$sim << EOD\n";
   for (const PhaseMetrics& p : record.phases) {
     if (p.push && p.samples > 0) {
-      g << p.delta_p_m << " " << p.force_mean_N << " " << p.force_std_N << " " << (p.stable ? 1 : 0)
-        << "\n";
+      g << p.delta_p_m << " " << p.force_mean_N << " " << p.force_std_N << " "
+        << p.settled.force_min_N << " " << p.settled.force_max_N << "\n";
     }
   }
   g << "EOD\n$paper << EOD\n";
@@ -79,10 +83,15 @@ std::string forcePlot(const Scenario& scenario, const RunRecord& record, const s
     if (std::isfinite(pt.force_N)) g << pt.delta_p_m << " " << pt.force_N << "\n";
   }
   g << "EOD\n"
-    << "K = " << scenario.controller.gains.K_N_m.x() << "\n"
+    << "K = " << scenario.controller.gains.K_N_m.x() << "\nw = " << kBoxHalfWidth_m << "\n"
     << "plot K*x with lines dt 3 lc 'gray' title 'K_x delta_p (impedance law)', "
-    << "$sim using 1:2:3 with yerrorbars pt 7 ps 1.5 lc 'blue' title 'simulation (mean, std)', "
-    << "$paper using 1:2 with points pt 5 ps 1.8 lc 'red' title 'paper'\n";
+    << "$sim using 1:2:($1-w):($1+w):4:5 with boxxyerror fs solid 0.35 noborder lc 'skyblue' "
+       "title 'simulation min-max (settled window)', "
+    << "$sim using 1:2:3 with yerrorbars pt 7 ps 1.2 lw 2 lc 'blue' "
+       "title 'simulation mean +- std', "
+    << "$paper using 1:2 with points pt 5 ps 1.6 lc 'red' title 'paper', "
+    << "$paper using 1:2:(sprintf('paper %.1f N', $2)) with labels left offset 1.5,-0.6 "
+       "tc 'red' notitle\n";
   return g.str();
 }
 

@@ -46,14 +46,20 @@ struct CameraSpec {
 ///   "" or "free"                         default free camera
 ///   "free:X,Y,Z,DIST,AZ_DEG,EL_DEG"      free camera, lengths in m, angles in degrees
 ///   "track:BODY[,DIST,AZ_DEG,EL_DEG]"    tracking camera following BODY (e.g. "track:base")
-///   "camera:NAME" or "NAME"              the model camera NAME
+///   "track"                              the model camera "tracking" (the vehicle model's camera
+///                                        that follows it with the wall in view)
+///   "camera:NAME" or "NAME"              the model camera NAME (pushing scene: side, overview;
+///                                        vehicle: tracking)
 /// @throws std::invalid_argument with a one-line message on a malformed value.
 CameraSpec parseCameraSpec(std::string_view text);
 
+/// One line listing the --camera vocabulary for --help texts (run and render share it).
+const char* cameraHelp();
+
 /// Turns a spec into an mjvCamera for model `m` (kTracking gives an mjCAMERA_TRACKING camera;
 /// OffscreenRenderer turns it into an exactly following free camera).
-/// @throws RenderError when the named camera or body does not exist (the message lists the
-/// model's cameras or says which body is missing).
+/// @throws RenderError when the named camera or body does not exist (the message lists every
+/// valid --camera value for this model, or says which body is missing).
 mjvCamera resolveCamera(const mjModel* m, const CameraSpec& spec);
 
 }  // namespace aerobull::render

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -27,11 +28,17 @@ struct RenderSettings {
   bool shadows = true;      ///< shadow maps from lights with castshadow (mjRND_SHADOW)
   bool reflections = true;  ///< reflective materials, e.g. a shiny floor (mjRND_REFLECTION)
   bool skybox = true;       ///< the model's skybox texture, if any (mjRND_SKYBOX)
-  /// Contact points and contact-force arrows (mjVIS_CONTACTPOINT, mjVIS_CONTACTFORCE); the
-  /// arrow length comes from the model, see setContactForceArrowScale().
+  /// Where nothing is drawn (the far plane: beyond the floor, above the horizon), a vertical
+  /// gradient from sky_top to sky_bottom instead of black; drawn on the GPU before the overlay.
+  bool sky = true;
+  std::array<float, 3> sky_top{0.62F, 0.70F, 0.80F};     ///< top row colour (RGB, 0..1)
+  std::array<float, 3> sky_bottom{0.90F, 0.91F, 0.92F};  ///< bottom row colour
+  /// Contact points (mjVIS_CONTACTPOINT) and contact-force arrows in newtons with their value
+  /// beside them (addContactForceArrows, sized by `contact`).
   bool contact_forces = true;
-  bool rotor_thrust = false;   ///< thrust arrows on the rotor site actuators
-  ThrustArrowSettings thrust;  ///< used when rotor_thrust is set
+  ContactArrowSettings contact;  ///< used when contact_forces is set
+  bool rotor_thrust = false;     ///< thrust arrows on the rotor site actuators
+  ThrustArrowSettings thrust;    ///< used when rotor_thrust is set
   /// mjr font scale in percent (mjtFontScale: 50, 100, ..., 300); 0 picks it from the height
   /// (100 below 600 px, 150 below 1000 px, 200 above) so the text panel stays readable.
   int font_scale = 0;

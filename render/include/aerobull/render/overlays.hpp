@@ -68,6 +68,25 @@ struct ThrustArrowSettings {
   std::array<float, 4> rgba{1.0F, 0.55F, 0.0F, 1.0F};
 };
 
+/// Contact-force arrows in physical units, drawn by addContactForceArrows instead of MuJoCo's
+/// (whose length and width follow the model's mean mass and size, not newtons).
+struct ContactArrowSettings {
+  /// Arrow length per newton of normal force [m/N]: the paper's 13 N push is a 39 cm arrow,
+  /// long enough to stick out behind the vehicle, whose EE arm runs through its body.
+  double arrow_m_per_N = 0.03;
+  double arrow_width_m = 0.03;  ///< shaft width [m]
+  double min_force_N = 0.5;     ///< contacts pushing less than this get no arrow
+  bool label = true;            ///< the force beside the arrow, e.g. "13.2 N"
+  std::array<float, 4> rgba{0.9F, 0.1F, 0.1F, 1.0F};  ///< red, opaque (see ThrustArrowSettings)
+};
+
+/// Appends one arrow per active contact whose normal force is at least min_force_N: the force
+/// on the contact's second geom (the wall for the EE tip, the floor for a foot), drawn with its
+/// head on the contact point, labelled with its magnitude. Call after mjv_updateScene.
+/// @return the number of arrows added.
+int addContactForceArrows(const mjModel* m, const mjData* d, const ContactArrowSettings& settings,
+                          mjvScene* scn);
+
 /// Appends one arrow per matching site actuator to `scn`: from the site along the site-frame
 /// direction gear[0..2], length actuator_force * arrow_m_per_N. Arrows that would overflow
 /// scn.maxgeom are dropped (as MuJoCo does with its own geoms). Call after mjv_updateScene.

@@ -46,8 +46,16 @@ if(TARGET aerobull_sim)
     target_link_libraries(aerobull PRIVATE aerobull::model_tools)
     target_compile_definitions(aerobull PRIVATE AEROBULL_WITH_MODEL_TOOLS=1)
   endif()
-  # where the shipped models and scenarios are found unless --models / --scenarios say otherwise
-  target_compile_definitions(aerobull PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # where the shipped models and scenarios are found unless --models / --scenarios say otherwise:
+  # <prefix>/share/aerobull for an installed copy, else this source tree (app/data_root.cpp).
+  # main.cpp spells it AEROBULL_SOURCE_DIR; until it calls dataRoot() itself, the macro expands
+  # to the call and main.cpp sees its declaration through -include.
+  target_sources(aerobull PRIVATE app/data_root.cpp)
+  target_compile_definitions(aerobull PRIVATE "AEROBULL_SOURCE_DIR=aerobull::app::dataRoot()"
+                             AEROBULL_BUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(app/main.cpp PROPERTIES
+    COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/app/data_root.hpp")
+  include(${PROJECT_SOURCE_DIR}/cmake/Install.cmake)
 endif()
 
 # the sweep (aerobull sweep) and software-in-the-loop (aerobull sitl, needs hw/) subsystems keep

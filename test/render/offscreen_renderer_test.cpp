@@ -65,7 +65,9 @@ TEST(OffscreenRenderer, RendersWithoutDisplay) {
 TEST(OffscreenRenderer, StillFrameIsNotBlank) {
   auto sim = test::loadSim(test::kSliderSceneXml);
   ASSERT_TRUE(sim);
-  OffscreenRenderer renderer(sim->m, fastSettings());
+  RenderSettings settings = fastSettings();
+  settings.sky = false;  // the sky gradient would make an empty frame vary, too
+  OffscreenRenderer renderer(sim->m, settings);
   const Image scene = renderer.render(sim->m, sim->d);
   const double variance = test::lumaVariance(scene);
   RecordProperty("luma_variance", std::to_string(variance));
@@ -175,7 +177,6 @@ TEST(OffscreenRenderer, ContactForceArrowsAreDrawn) {
   auto sim = test::loadSim(test::kContactSceneXml);
   ASSERT_TRUE(sim);
   // 5 kg resting: ~49 N, drawn 0.01 m/N = 0.49 m tall and 0.02 m wide, well above the ball
-  setContactForceArrowScale(sim->m, 0.01, 0.02);
   for (int i = 0; i < 250; ++i) {
     mj_step(sim->m, sim->d);
   }
@@ -183,11 +184,13 @@ TEST(OffscreenRenderer, ContactForceArrowsAreDrawn) {
   ASSERT_GT(sim->d->ncon, 0);
 
   RenderSettings s = fastSettings(CameraSpec::named("front"));
+  s.contact.arrow_m_per_N = 0.01;
+  s.contact.arrow_width_m = 0.02;
   OffscreenRenderer renderer(sim->m, s);
   const Image with_arrows = renderer.render(sim->m, sim->d);
-  renderer.option().flags[mjVIS_CONTACTFORCE] = 0;
-  renderer.option().flags[mjVIS_CONTACTPOINT] = 0;
-  const Image without_arrows = renderer.render(sim->m, sim->d);
+  s.contact_forces = false;
+  OffscreenRenderer plain(sim->m, s);
+  const Image without_arrows = plain.render(sim->m, sim->d);
   // arrow: 0.39 m above the ball at 1.5 m, 0.02 m wide -> ~110 x 5 px, and the contact
   // point marker (hidden by the ball from this camera)
   EXPECT_GT(differingPixels(with_arrows, without_arrows), 200);

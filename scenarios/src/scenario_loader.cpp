@@ -58,17 +58,6 @@ class Reader : public YamlDiagnostics {
     return false;
   }
 
-  void checkKeys(const YAML::Node& map, const std::string& path,
-                 std::initializer_list<const char*> known) {
-    const std::set<std::string> allowed(known.begin(), known.end());
-    std::string list;
-    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) error(kv.first, join(path, key), "unknown key", list);
-    }
-  }
-
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
@@ -89,7 +78,7 @@ class Reader : public YamlDiagnostics {
                                  double hi, bool open_lo = false) {
     const std::string allowed = range(lo, hi, open_lo);
     double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+    if (!decodeNumber(n, v)) {
       error(n, field, "not a number", "a number in " + allowed);
       return std::nullopt;
     }
@@ -144,10 +133,7 @@ class Reader : public YamlDiagnostics {
       if (required) error(map, field, "missing", "a list of 3 numbers");
       return std::nullopt;
     }
-    if (!n.IsSequence() || n.size() != 3) {
-      error(n, field, "must be a list of 3 numbers", "[x, y, z]");
-      return std::nullopt;
-    }
+    if (!isVector3(n, field)) return std::nullopt;
     Eigen::Vector3d v;
     bool ok = true;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -345,11 +331,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
     }
   }
   if (root["seed"].IsDefined()) {
-    std::uint64_t seed = 0;
-    if (!root["seed"].IsScalar() || !YAML::convert<std::uint64_t>::decode(root["seed"], seed)) {
-      r.error(root["seed"], "seed", "not a non-negative integer", "0 .. 2^64-1");
-    }
-    s.seed = seed;
+    if (auto seed = r.seed(root["seed"], "seed")) s.seed = *seed;
   }
   if (root["wall"].IsDefined() && r.isMap(root["wall"], "wall")) {
     const YAML::Node w = root["wall"];

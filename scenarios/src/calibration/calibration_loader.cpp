@@ -23,12 +23,6 @@ namespace fs = std::filesystem;
 // an optimization of more evaluations than this is a typo (each is a full set of runs)
 constexpr int kMaxEvals = 100000;
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 std::string shortest(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -49,24 +43,6 @@ std::string whatOf(const std::string& message) {
 class CalibrationReader : public YamlDiagnostics {
  public:
   using YamlDiagnostics::YamlDiagnostics;
-
-  void keys(const YAML::Node& n, const std::string& path, const std::vector<std::string>& known) {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        error(kv.first, path.empty() ? key : path + "." + key, "unknown key", join(known));
-      }
-    }
-  }
-
-  std::optional<double> number(const YAML::Node& n, const std::string& field) {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      error(n, field, "not a finite number", "a number");
-      return std::nullopt;
-    }
-    return v;
-  }
 
   std::string text(const YAML::Node& n, const std::string& field, bool required, int line) {
     if (!n.IsDefined()) {
@@ -145,16 +121,15 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
   CalibrationReader r(name, errors);
   YAML::Node root = parseYamlDocument(yaml_text, name);
   if (!root.IsMap()) throw ScenarioError({name + ":1: (file): expected a mapping of keys"});
-  r.keys(root, "",
-         {"name", "description", "seed", "optimizer", "parameters", "scenarios", "targets"});
+  r.checkKeys(root, "",
+              {"name", "description", "seed", "optimizer", "parameters", "scenarios", "targets"});
   Calibration c;
   c.source_path = name;
   c.name = r.text(root["name"], "name", true, 1);
   if (root["description"].IsDefined())
     c.description = r.text(root["description"], "description", false, 1);
-  if (root["seed"].IsDefined() &&
-      (!root["seed"].IsScalar() || !YAML::convert<std::uint64_t>::decode(root["seed"], c.seed))) {
-    r.error(root["seed"], "seed", "not a non-negative integer", "0 .. 2^64-1");
+  if (root["seed"].IsDefined()) {
+    if (auto seed = r.seed(root["seed"], "seed")) c.seed = *seed;
   }
 
   // optimizer
@@ -163,7 +138,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       r.error(o, "optimizer", "expected a mapping",
               "{algorithm, max_evals, rel_tol, initial_step}");
     } else {
-      r.keys(o, "optimizer", {"algorithm", "max_evals", "rel_tol", "initial_step"});
+      r.checkKeys(o, "optimizer", {"algorithm", "max_evals", "rel_tol", "initial_step"});
       if (o["algorithm"].IsDefined()) {
         const std::string a = o["algorithm"].IsScalar() ? o["algorithm"].Scalar() : "";
         if (a == "bobyqa") {
@@ -188,7 +163,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       auto fraction = [&](const char* key, double& into) {
         if (!o[key].IsDefined()) return;
         const std::string field = std::string("optimizer.") + key;
-        if (const auto v = r.number(o[key], field)) {
+        if (const auto v = r.finiteNumber(o[key], field)) {
           if (*v <= 0.0 || *v > 0.5) {
             r.error(o[key], field, shortest(*v) + " is out of range", "(0, 0.5] (normalized)");
           } else {
@@ -248,13 +223,13 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       r.error(p, path, "expected a mapping", "{name, initial, min, max, source}");
       continue;
     }
-    r.keys(p, path, {"name", "initial", "min", "max", "source"});
+    r.checkKeys(p, path, {"name", "initial", "min", "max", "source"});
     Parameter par;
     par.line = CalibrationReader::lineOf(p);
     par.name = r.text(p["name"], path + ".name", true, par.line);
     if (!par.name.empty() && std::find(scalars.begin(), scalars.end(), par.name) == scalars.end()) {
       r.error(p["name"], path + ".name", "not a scalar sweep parameter: " + par.name,
-              join(scalars));
+              YamlDiagnostics::joinList(scalars));
       continue;
     }
     if (std::any_of(c.parameters.begin(), c.parameters.end(),
@@ -271,7 +246,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       if (!p[key].IsDefined()) {
         r.error(par.line, field, "missing", "a number");
         bounds_ok = false;
-      } else if (const auto v = r.number(p[key], field)) {
+      } else if (const auto v = r.finiteNumber(p[key], field)) {
         (std::string(key) == "min" ? par.min : par.max) = *v;
       } else {
         bounds_ok = false;
@@ -286,7 +261,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
     }
     par.initial = 0.5 * (par.min + par.max);
     if (p["initial"].IsDefined()) {
-      const auto v = r.number(p["initial"], path + ".initial");
+      const auto v = r.finiteNumber(p["initial"], path + ".initial");
       if (!v) continue;
       if (*v < par.min || *v > par.max) {
         r.error(p["initial"], path + ".initial", shortest(*v) + " is outside the bounds",
@@ -328,7 +303,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       r.error(t, path, "expected a mapping", "{scenario, phase, metric, value, scale, weight}");
       continue;
     }
-    r.keys(
+    r.checkKeys(
         t, path,
         {"scenario", "phase", "phases", "metric", "value", "trend", "scale", "weight", "source"});
     Target target;
@@ -343,13 +318,14 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       }
       if (!sc && !target.scenario.empty()) {
         r.error(t["scenario"], path + ".scenario", "not in scenarios: " + target.scenario,
-                join(scenario_names));
+                YamlDiagnostics::joinList(scenario_names));
       }
     } else if (c.scenarios.size() == 1) {
       sc = &c.scenarios.front();
       target.scenario = sc->name;
     } else {
-      r.error(target.line, path + ".scenario", "missing", join(scenario_names));
+      r.error(target.line, path + ".scenario", "missing",
+              YamlDiagnostics::joinList(scenario_names));
     }
     // the metric
     target.metric = r.text(t["metric"], path + ".metric", true, target.line);
@@ -375,7 +351,8 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       for (const Phase& ph : sc->base.phases) {
         if (ph.name == s) return &ph;
       }
-      r.error(n, field, "no such phase in " + sc->name + ": " + s, join(phase_names));
+      r.error(n, field, "no such phase in " + sc->name + ": " + s,
+              YamlDiagnostics::joinList(phase_names));
       return nullptr;
     };
     if (target.kind == TargetKind::kValue) {
@@ -388,7 +365,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       } else {
         ok = false;
       }
-      if (const auto v = r.number(t["value"], path + ".value")) {
+      if (const auto v = r.finiteNumber(t["value"], path + ".value")) {
         target.value = *v;
       } else {
         ok = false;
@@ -439,7 +416,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       }
     }
     if (t["scale"].IsDefined()) {
-      if (const auto v = r.number(t["scale"], path + ".scale")) {
+      if (const auto v = r.finiteNumber(t["scale"], path + ".scale")) {
         if (*v <= 0.0) {
           r.error(t["scale"], path + ".scale", shortest(*v) + " is not positive", "> 0");
           ok = false;
@@ -448,7 +425,7 @@ Calibration parseCalibration(const std::string& yaml_text, const std::string& na
       }
     }
     if (t["weight"].IsDefined()) {
-      if (const auto v = r.number(t["weight"], path + ".weight")) {
+      if (const auto v = r.finiteNumber(t["weight"], path + ".weight")) {
         if (*v < 0.0) {
           r.error(t["weight"], path + ".weight", shortest(*v) + " is negative", ">= 0");
           ok = false;

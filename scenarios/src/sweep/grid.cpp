@@ -130,25 +130,10 @@ const ParameterSpec* findSpec(const std::string& name) {
   return nullptr;
 }
 
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 // Collects `file:line: field: what (allowed: ...)` lines, as the scenario loader does.
 class GridReader : public YamlDiagnostics {
  public:
   using YamlDiagnostics::YamlDiagnostics;
-
-  std::optional<double> finiteNumber(const YAML::Node& n, const std::string& field) {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      error(n, field, "not a finite number", "a number");
-      return std::nullopt;
-    }
-    return v;
-  }
 
   /// The values of one parameter: a scalar, a list, or {from, to, step | count}.
   std::vector<Value> values(const YAML::Node& n, const std::string& field, Kind kind) {
@@ -170,12 +155,9 @@ class GridReader : public YamlDiagnostics {
 
   std::optional<Value> scalar(const YAML::Node& n, const std::string& field, Kind kind) {
     if (kind == Kind::kSeed) {
-      std::uint64_t seed = 0;
-      if (!n.IsScalar() || !YAML::convert<std::uint64_t>::decode(n, seed)) {
-        error(n, field, "not a non-negative integer", "0 .. 2^64-1");
-        return std::nullopt;
-      }
-      return Value{std::to_string(seed), lineOf(n)};
+      const auto v = seed(n, field);
+      if (!v) return std::nullopt;
+      return Value{std::to_string(*v), lineOf(n)};
     }
     if (kind == Kind::kVector3) return vector(n, field);
     if (!finiteNumber(n, field)) return std::nullopt;
@@ -183,10 +165,7 @@ class GridReader : public YamlDiagnostics {
   }
 
   std::optional<Value> vector(const YAML::Node& n, const std::string& field) {
-    if (!n.IsSequence() || n.size() != 3) {
-      error(n, field, "must be a list of 3 numbers", "[x, y, z]");
-      return std::nullopt;
-    }
+    if (!isVector3(n, field)) return std::nullopt;
     std::string text = "[";
     for (std::size_t i = 0; i < 3; ++i) {
       if (!finiteNumber(n[i], field + "[" + std::to_string(i) + "]")) return std::nullopt;
@@ -217,12 +196,7 @@ class GridReader : public YamlDiagnostics {
       error(n, field, "a range needs a real-valued parameter", "a list of values");
       return out;
     }
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      if (key != "from" && key != "to" && key != "step" && key != "count") {
-        error(kv.first, field + "." + key, "unknown key", "from, to, step, count");
-      }
-    }
+    checkKeys(n, field, {"from", "to", "step", "count"});
     if (!n["from"].IsDefined() || !n["to"].IsDefined() ||
         n["step"].IsDefined() == n["count"].IsDefined()) {
       error(n, field, "incomplete range", allowed);
@@ -338,12 +312,7 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   if (!root.IsMap()) throw ScenarioError({name + ":1: (file): expected a mapping of keys"});
   const std::vector<std::string> top = {"name",          "description",    "base",       "seed",
                                         "measure_phase", "delta_p_phases", "parameters", "points"};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(top.begin(), top.end(), key) == top.end()) {
-      r.error(kv.first, key, "unknown key", joinNames(top));
-    }
-  }
+  r.checkKeys(root, "", top);
   Grid grid;
   grid.source_path = name;
   auto text = [&](const char* key, bool required) -> std::string {
@@ -358,10 +327,8 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   grid.name = text("name", true);
   grid.description = text("description", false);
   const std::string base = text("base", true);
-  if (root["seed"].IsDefined() &&
-      (!root["seed"].IsScalar() ||
-       !YAML::convert<std::uint64_t>::decode(root["seed"], grid.seed))) {
-    r.error(root["seed"], "seed", "not a non-negative integer", "0 .. 2^64-1");
+  if (root["seed"].IsDefined()) {
+    if (auto seed = r.seed(root["seed"], "seed")) grid.seed = *seed;
   }
   if (!errors.empty() || base.empty()) throw ScenarioError(errors);
 
@@ -384,7 +351,8 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
                         const std::string& field) -> std::optional<std::size_t> {
     const auto it = std::find(phase_names.begin(), phase_names.end(), n.as<std::string>(""));
     if (!n.IsScalar() || it == phase_names.end()) {
-      r.error(n, field, "no such phase in " + grid.base_path, joinNames(phase_names));
+      r.error(n, field, "no such phase in " + grid.base_path,
+              YamlDiagnostics::joinList(phase_names));
       return std::nullopt;
     }
     return static_cast<std::size_t>(it - phase_names.begin());
@@ -398,7 +366,7 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   if (const YAML::Node dp = root["delta_p_phases"]; dp.IsDefined()) {
     if (!dp.IsSequence() || dp.size() == 0) {
       r.error(dp, "delta_p_phases", "must be a non-empty list of phase names",
-              joinNames(phase_names));
+              YamlDiagnostics::joinList(phase_names));
     }
     for (std::size_t i = 0; dp.IsSequence() && i < dp.size(); ++i) {
       const std::string field = "delta_p_phases[" + std::to_string(i) + "]";
@@ -438,7 +406,7 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
     if (!spec && key.as<std::string>() == "KI_Nm_s") {
       r.error(key, field, "renamed to KI_Nm_per_rad (the integral gain is N m per rad of e_I)", "");
     } else if (!spec) {
-      r.error(key, field, "unknown parameter", joinNames(sweepParameterNames()));
+      r.error(key, field, "unknown parameter", YamlDiagnostics::joinList(sweepParameterNames()));
     }
     return spec;
   };

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <memory>
 
 #include "aerobull/scenarios/runner.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
@@ -9,6 +10,14 @@
 #endif
 
 namespace aerobull::app {
+namespace {
+
+struct RenderArgs {
+  std::string scenario, png;
+  double at_s = 0.0;
+  int width = 640, height = 480;
+  std::string camera = "side";
+};
 
 int renderCommand(const Paths& paths, const std::string& arg, double at_s, const std::string& png,
                   int width, int height, const std::string& camera) {
@@ -52,6 +61,26 @@ int renderCommand(const Paths& paths, const std::string& arg, double at_s, const
   std::cout << "wrote " << png << "\n";
   return kExitOk;
 #endif
+}
+
+}  // namespace
+
+CommandRunner registerRenderCommand(CLI::App& app, const Paths& paths) {
+  auto args = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "render one still of a scenario at a sim time");
+  cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
+  cmd->add_option("--at", args->at_s, "simulation time of the still [s]")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--png", args->png, "PNG file to write")->required();
+  cmd->add_option("--width", args->width, "[px]")->check(CLI::Range(16, 1920));
+  cmd->add_option("--height", args->height, "[px]")->check(CLI::Range(16, 1080));
+  cmd->add_option("--camera", args->camera, "as for run --camera");
+  return [cmd, args, &paths] {
+    return *cmd ? renderCommand(paths, args->scenario, args->at_s, args->png, args->width,
+                                args->height, args->camera)
+                : -1;
+  };
 }
 
 }  // namespace aerobull::app

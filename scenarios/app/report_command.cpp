@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "aerobull/scenarios/outputs.hpp"
@@ -25,8 +26,6 @@ std::string num(double v, int decimals) {
   // a value that rounds to zero prints as 0, not "-0.00" (the measured l at rest is ~-1e-5 m)
   return std::strtod(b, nullptr) == 0.0 ? std::string(b + (b[0] == '-' ? 1 : 0)) : b;
 }
-
-}  // namespace
 
 int reportCommand(const Paths& paths, const std::vector<std::string>& run_dirs,
                   const std::string& readme) {
@@ -92,6 +91,26 @@ int reportCommand(const Paths& paths, const std::vector<std::string>& run_dirs,
   scenarios::writeFileAtomically(readme, s);
   std::cerr << "updated the results table in " << readme << "\n";
   return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner registerReportCommand(CLI::App& app, const Paths& paths) {
+  struct ReportArgs {
+    std::vector<std::string> run_dirs;
+    std::string readme;
+  };
+  auto args = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand(
+      "report", "paper-vs-simulation table from run folders (markdown), optionally into a README");
+  cmd->add_option("runs", args->run_dirs, "run output folders (with summary.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--readme", args->readme, "replace the results table in this file")
+      ->check(CLI::ExistingFile);
+  return [cmd, args, &paths] {
+    return *cmd ? reportCommand(paths, args->run_dirs, args->readme) : -1;
+  };
 }
 
 }  // namespace aerobull::app

@@ -57,13 +57,19 @@ bool loadOrReport(const Paths& paths, const std::string& arg, Scenario& out) {
 
 bool progressWanted(bool forced) { return forced || isatty(STDERR_FILENO); }
 
-}  // namespace
-
-std::string resolveScenarioPath(const Paths& paths, const std::string& arg) {
-  if (fs::exists(arg)) return arg;
-  const fs::path shipped = fs::path(paths.scenarios_dir) / (arg + ".yaml");
-  return fs::exists(shipped) ? shipped.string() : arg;
-}
+struct RunArgs {
+  std::string scenario = "case1";  ///< file path or a shipped scenario's name
+  std::string out_dir;             ///< default out/<scenario name>
+  std::optional<std::uint64_t> seed;
+  std::string video;  ///< MP4 path, empty for none
+  int width = 640, height = 480, fps = 30;
+  std::string camera = "side";
+  bool shadows = true;   ///< shadow maps (about -40 % frame rate)
+  int multisamples = 4;  ///< MSAA samples, 0 = off (4 roughly halves the frame rate)
+  std::string frames_dir;
+  bool progress = false;
+  bool no_plots = false;
+};
 
 int listCommand(const Paths& paths) {
   std::vector<fs::path> files;
@@ -209,6 +215,84 @@ int goldenCommand(const Paths& paths, const std::string& arg, const std::string&
   }
   std::printf("wrote %s from %zu seeds\n", out.c_str(), seeds.size());
   return kExitOk;
+}
+
+struct CheckArgs {
+  std::string scenario, golden;
+  std::optional<std::uint64_t> seed;
+  bool progress = false;
+};
+
+struct GoldenArgs {
+  std::string scenario, out;
+  std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
+  bool progress = false;
+};
+
+}  // namespace
+
+std::string resolveScenarioPath(const Paths& paths, const std::string& arg) {
+  if (fs::exists(arg)) return arg;
+  const fs::path shipped = fs::path(paths.scenarios_dir) / (arg + ".yaml");
+  return fs::exists(shipped) ? shipped.string() : arg;
+}
+
+CommandRunner registerRunCommand(CLI::App& app, const Paths& paths) {
+  auto run = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "run a scenario (default: case1) and write its outputs");
+  cmd->add_option("scenario", run->scenario, "scenario file, or a shipped name (aerobull list)");
+  cmd->add_option("--out", run->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--seed", run->seed, "noise seed (default: the scenario's)");
+  cmd->add_option("--video", run->video, "also write an H.264 MP4 of the run");
+  cmd->add_option("--width", run->width, "video width [px]")->check(CLI::Range(16, 1920));
+  cmd->add_option("--height", run->height, "video height [px]")->check(CLI::Range(16, 1080));
+  cmd->add_option("--fps", run->fps, "video frames per second of sim time")
+      ->check(CLI::Range(1, 120));
+  cmd->add_option("--camera", run->camera,
+                  "side | track | free:LX,LY,LZ,DIST,AZ_DEG,EL_DEG | a model camera name");
+  cmd->add_option("--frames", run->frames_dir, "also write every video frame as PNG here");
+  cmd->add_flag("!--no-shadows", run->shadows, "video without shadows (faster)");
+  cmd->add_option("--multisamples", run->multisamples, "video MSAA samples, 0 = off (faster)")
+      ->check(CLI::Range(0, 16));
+  cmd->add_flag("--progress", run->progress, "progress line even when stderr is not a terminal");
+  cmd->add_flag("--no-plots", run->no_plots, "skip the PNG plots");
+  return [cmd, run, &paths] { return *cmd ? runCommand(paths, *run) : -1; };
+}
+
+CommandRunner registerListCommand(CLI::App& app, const Paths& paths) {
+  auto* cmd = app.add_subcommand("list", "list the shipped scenarios");
+  return [cmd, &paths] { return *cmd ? listCommand(paths) : -1; };
+}
+
+CommandRunner registerCheckCommand(CLI::App& app, const Paths& paths) {
+  auto args = std::make_shared<CheckArgs>();
+  auto* cmd = app.add_subcommand(
+      "check", "run a scenario and compare its per-phase metrics with a golden file");
+  cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
+  cmd->add_option("--golden", args->golden, "golden file (default scenarios/golden/<name>.json)");
+  cmd->add_option("--seed", args->seed, "noise seed (default: the scenario's)");
+  cmd->add_flag("--progress", args->progress, "progress line on stderr");
+  return [cmd, args, &paths] {
+    if (!*cmd) return -1;
+    const std::string golden =
+        args->golden.empty()
+            ? paths.scenarios_dir + "/golden/" + fs::path(args->scenario).stem().string() + ".json"
+            : args->golden;
+    return checkCommand(paths, args->scenario, golden, args->seed, args->progress);
+  };
+}
+
+CommandRunner registerGoldenCommand(CLI::App& app, const Paths& paths) {
+  auto args = std::make_shared<GoldenArgs>();
+  auto* cmd = app.add_subcommand(
+      "golden", "regenerate a golden file from runs over several seeds (band from their scatter)");
+  cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
+  cmd->add_option("--out", args->out, "golden file to write")->required();
+  cmd->add_option("--seeds", args->seeds, "seeds to run")->delimiter(',');
+  cmd->add_flag("--progress", args->progress, "progress line on stderr");
+  return [cmd, args, &paths] {
+    return *cmd ? goldenCommand(paths, args->scenario, args->out, args->seeds, args->progress) : -1;
+  };
 }
 
 }  // namespace aerobull::app

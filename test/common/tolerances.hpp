@@ -1,4 +1,7 @@
-// Named test tolerances, each with its reason. Never compare floats with ==.
+// Named test tolerances, each with its reason, for every module's tests (one section per
+// module, in that module's test namespace). Never compare floats with ==. A tool's own
+// acceptance thresholds (models/tools/.../check_tolerances.hpp) are not test tolerances and
+// stay with the tool.
 #pragma once
 
 #include <limits>
@@ -17,6 +20,151 @@ inline constexpr double kPinvRelTol = 1e-9;
 /// Newtons and newton-metres of a wrench reproduced through H lambda, absolute, for wrenches of
 /// O(10 N): kPinvRelTol x 1e2 magnitude.
 inline constexpr double kWrenchAbsTol_N = 1e-7;
+
+// ---- controller (test/controller) ---------------------------------------------------------
+/// Closed-form values of a few operations on O(1 .. 30) numbers (the gravity wrench, a tilt of
+/// 0 at hover): round-off is ~1e-14; 1e-12 leaves a factor 100.
+inline constexpr double kClosedFormTol = 1e-12;
+/// Static balances of forces and torques on m g = 30.6 N and the speed ratios that follow
+/// (the hover split through the allocation's pseudo-inverse of condition ~1e2, square roots of
+/// thrusts, the gravity wrench under a typed 90 deg roll): round-off ~1e-13; 1e-9 leaves 1e4.
+inline constexpr double kBalanceTol = 1e-9;
+/// The paper prints the CoM shift d with four decimals (0.0519 m): one unit of the last one.
+inline constexpr double kPaperFourDecimalsTol_m = 1e-4;
+
+// ---- scenario analysis (test/scenarios/analysis) -----------------------------------------
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// Exact arithmetic on a handful of O(100) numbers (percentiles, means of integers): a few
+/// roundings of magnitude 100.
+inline constexpr double kStatsAbsTol = 1e3 * kEps;
+
+/// A Gaussian estimate is within this many of its standard deviations of the truth (4 std:
+/// two-sided probability 6e-5 per assertion; the seeds are fixed, so a pass is repeatable and
+/// a failure means the method, not the draw).
+inline constexpr double kSigmas = 4.0;
+
+/// Poles from the exact zero-order-hold discretization: the eigenvalues of exp(A_c T) carry
+/// round-off ~ eps |A_d| = 2e-16, divided by T = 4 ms through log(z) / T, i.e. ~1e-13 against
+/// |s| ~ 2 /s; the issue asks 1e-6 relative, which this leaves seven orders of margin for an
+/// error in the mapping itself (a wrong branch, T, or 2 pi is at least 1e-3).
+inline constexpr double kPoleRelTol = 1e-6;
+
+/// Shares of the scaled eigenvectors of a 2x2 map whose eigenvalues are 0.04 apart: an
+/// eigenvector's round-off is ~ eps |A| / gap = 6e-15; 1e-10 leaves a factor 1e4 for the
+/// matrix exponential and the scaling.
+inline constexpr double kShareTol = 1e-10;
+
+}  // namespace aerobull::test
+
+namespace aerobull::sim::test {
+
+// ---- sim (test/sim: geometry, mass properties, inertia) ------------------------------------
+/// Pure geometry in double precision (a few products and sums of O(1) numbers): 1e3 eps.
+inline constexpr double kGeometryTolerance = 1e-12;
+/// Masses and CoM: the MJCF carries them as typed decimals (the base CoM with 10 digits, so a
+/// rounding of 5e-11 m); 1e-9 is above that and far below any modelling error.
+inline constexpr double kMassTolerance_kg = 1e-9;
+inline constexpr double kComTolerance_m = 1e-9;
+/// The base inertia is typed with 7 decimals (rounding 5e-8 kg m^2 of ~0.04): relative 1e-5.
+inline constexpr double kInertiaTypedRelativeTolerance = 1e-5;
+/// Inertia vs the paper's CAD regression over l in [0, 0.18] m: the issue's budget (10 %). The
+/// physics of a 0.9 kg plate on a 3.12 kg vehicle fixes the l^2 coefficient at
+/// m_S (1 - m_S/m) = 0.640 kg (paper: 0.49, 0.52), so the residual grows to +7.0 % (I_yy) and
+/// +4.0 % (I_zz) at l = 0.18 m; see MODEL_CARD.md.
+inline constexpr double kInertiaRegressionRelativeTolerance = 0.10;
+/// A latency buffer hands back a stored sample: exact but for the one product n x 1e-3 the
+/// tests build their samples with (values of ~1e-2, so a rounding of ~1e-18).
+inline constexpr double kReplayedSampleTol = 1e-15;
+/// Products of inertia of the composite about the CoM, relative to I_xx: the body axes are the
+/// principal axes (paper footnote); every CoM lies on the x_B axis, so only round-off remains.
+inline constexpr double kProductOfInertiaRelativeTolerance = 1e-9;
+
+}  // namespace aerobull::sim::test
+
+namespace aerobull::hw::test {
+
+// ---- hw (test/hw: unit maps, float32 links, the real-time loop, servo emulators) -----------
+/// Pure arithmetic on doubles (unit maps): a few ulps of the operands' size.
+inline constexpr double kArithmeticRelTol = 16 * std::numeric_limits<double>::epsilon();
+/// ActuatorMotors carries float32: a round trip through it keeps ~7 significant digits.
+inline constexpr double kFloat32RelTol = 4 * std::numeric_limits<float>::epsilon();
+
+/// Timing on a shared, noisy 2-core machine (other builds and tests run beside these), so the
+/// bounds are loose: they catch a broken timer (wrong period, relative sleeps drifting, cycles
+/// skipped wholesale), not scheduling jitter.
+/// At least 90 % of the cycles run (the others are skipped deadlines, counted as such).
+inline constexpr double kMinCycleFraction = 0.90;
+/// Mean period within 10 % of nominal. On an absolute-deadline grid the mean is the run's span
+/// over the periods measured, so only skipped deadlines lengthen it (a skip makes one period
+/// 2 T): 10 % is what the 10 % of skipped cycles kMinCycleFraction allows. A relative sleep
+/// would add each cycle's work to every period and drift past it.
+inline constexpr double kMeanPeriodRelTol = 1.0 - kMinCycleFraction;
+/// Slack on the wall-clock length of a run [s]: the start-up of the real-time scope and the
+/// last wake-up, and a scheduler stall of a loaded machine.
+inline constexpr double kRunLengthSlack_s = 0.25;
+
+/// Emulated servo speed measured over a pty in wall-clock time: the motion itself is exact,
+/// the slack covers the time between the goal write landing and the test reading the
+/// position (thread wake-ups on a loaded machine, tens of ms at worst).
+inline constexpr double kSpeedRelTol = 0.15;
+
+}  // namespace aerobull::hw::test
+
+namespace aerobull::hw::dds::test {
+
+// ---- hw DDS link (test/hw/dds): waits and float32 state ------------------------------------
+/// Discovery of two participants over loopback unicast [s]: Fast DDS announces at start-up and
+/// then every few hundred ms; 10 s covers a loaded 2-core machine by far.
+inline constexpr double kDiscoveryTimeout_s = 10.0;
+/// A sample published after matching arrives within this [s] (loopback: well under 1 ms; the
+/// slack is for scheduler stalls while other builds run).
+inline constexpr double kDeliveryTimeout_s = 2.0;
+/// Poll period of the waits [s].
+inline constexpr double kPoll_s = 0.005;
+/// controller::State fields after float32 on the wire and the NED/FRD rotation: float32's
+/// relative precision (6e-8) on values of order 1 to 10, with margin.
+inline constexpr double kFloat32StateTol = 1e-5;
+
+}  // namespace aerobull::hw::dds::test
+
+namespace aerobull::test::calibration {
+
+// ---- calibration (test/scenarios/calibration) ----------------------------------------------
+/// rel_tol the optimizer tests run with (normalized coordinates).
+inline constexpr double kOptimizerRelTol = 1e-6;
+
+/// Distance to a well-conditioned optimum (curvature within 10x of each other), normalized:
+/// the optimizer stops once a step is below rel_tol; a trust-region method's last steps shrink
+/// geometrically toward the optimum, so it sits within a few final steps: 10 x rel_tol.
+inline constexpr double kQuadraticOptimumTol = 10 * kOptimizerRelTol;
+
+/// Rosenbrock in normalized coordinates (x = -2 + 4u): its valley has a curvature ratio of
+/// ~2500, so a cost change below rel_tol still allows a distance along the valley of about
+/// sqrt(rel_tol x 2500) / 4 in u; 1e-3 bounds that with a factor of ~10 margin at rel_tol 1e-6.
+inline constexpr double kRosenbrockOptimumTol = 1e-3;
+
+/// Hand-computed residuals and slopes of a few O(1) numbers: round-off only.
+inline constexpr double kArithmeticTol = 1e-12;
+
+/// short_push's contact force noise: the estimator noise gives a phase force std of ~0.05 N
+/// (README, "Results"), and a change of the mean of one std is the smallest force difference
+/// a target can claim to resolve.
+inline constexpr double kForceNoise_N = 0.05;
+/// dF/dK_x at short_push's delta_p: F = K_x delta_p, so 0.6 N per N/m.
+inline constexpr double kForceSensitivity_m = 0.6;
+/// Bounds range of K_x in the end-to-end test [N/m] (10 .. 40).
+inline constexpr double kKxRange_N_m = 30.0;
+/// rel_tol of the end-to-end calibration (normalized).
+inline constexpr double kEndToEndRelTol = 1e-3;
+/// K_x recovered from its own force: the noise resolution through the sensitivity, plus the
+/// optimizer's stopping step in physical units.
+inline constexpr double kKxRecoveryTol_N_m =
+    kForceNoise_N / kForceSensitivity_m + 10 * kEndToEndRelTol * kKxRange_N_m;
+
+}  // namespace aerobull::test::calibration
+
+namespace aerobull::test {
 
 // ---- plant fidelity options (test/sim/fidelity_options_test.cpp) ---------------------------
 /// Positions, moments and torques that MuJoCo's kinematics computes from the offsets in a few

@@ -6,6 +6,7 @@
 #include "aerobull/controller/allocation.hpp"
 #include "aerobull/controller/controller.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
+#include "tolerances.hpp"
 
 namespace aerobull::controller {
 namespace {
@@ -26,7 +27,7 @@ Split hoverSplit(double l, Controller& c) {
     const double T = kt * cmd.rotor_speed_rad_s[i - 1] * cmd.rotor_speed_rad_s[i - 1];
     (isBackRotor(i) ? split.back_N : split.front_N) += T;
   }
-  EXPECT_NEAR(cmd.tilt_rad, 0.0, 1e-12);
+  EXPECT_NEAR(cmd.tilt_rad, 0.0, test::kClosedFormTol);
   EXPECT_EQ(c.diagnostics().allocation.saturated_count, 0);
   return split;
 }
@@ -35,12 +36,13 @@ TEST(Hover, ZeroErrorsGiveWeightAndEqualSplitAtPlateHome) {
   Controller c;
   const double mg = c.params().vehicle.mass.m_kg * kGravity_m_s2;
   const Split s = hoverSplit(0.0, c);
-  EXPECT_NEAR(s.front_N + s.back_N, mg, 1e-9);
-  EXPECT_NEAR(s.front_N, s.back_N, 1e-9);
+  EXPECT_NEAR(s.front_N + s.back_N, mg, test::kBalanceTol);
+  EXPECT_NEAR(s.front_N, s.back_N, test::kBalanceTol);
   // the paper's hover ratio: each rotor at half of Omega_max
   State st;
   const ActuatorCommand cmd = c.update(st, Reference{}, 0.004);
-  for (double w : cmd.rotor_speed_rad_s) EXPECT_NEAR(w / c.maxRotorSpeed_rad_s(), 0.5, 1e-9);
+  for (double w : cmd.rotor_speed_rad_s)
+    EXPECT_NEAR(w / c.maxRotorSpeed_rad_s(), 0.5, test::kBalanceTol);
 }
 
 TEST(Hover, PlateForwardMovesLoadToTheFront) {
@@ -48,11 +50,11 @@ TEST(Hover, PlateForwardMovesLoadToTheFront) {
   const VehicleParams& v = c.params().vehicle;
   const double mg = v.mass.m_kg * kGravity_m_s2;
   const double l = 0.18, d = comDisplacement_m(v.mass, l);
-  EXPECT_NEAR(d, 0.0519, 1e-4);
+  EXPECT_NEAR(d, 0.0519, test::kPaperFourDecimalsTol_m);
   const Split s = hoverSplit(l, c);
-  EXPECT_NEAR(s.front_N + s.back_N, mg, 1e-9);
+  EXPECT_NEAR(s.front_N + s.back_N, mg, test::kBalanceTol);
   // moment balance about O_B: (T_front - T_back) L = d m g
-  EXPECT_NEAR((s.front_N - s.back_N) * v.geometry.L_m, d * mg, 1e-9);
+  EXPECT_NEAR((s.front_N - s.back_N) * v.geometry.L_m, d * mg, test::kBalanceTol);
   EXPECT_GT(s.front_N, s.back_N);
 }
 
@@ -71,7 +73,7 @@ TEST(Hover, PlateTargetBeyondLimitIsClampedAndReported) {
   Reference ref;
   ref.plate_position_m = 0.25;
   const ActuatorCommand cmd = c.update(State{}, ref, 0.004);
-  EXPECT_NEAR(cmd.plate_position_m, 0.18, 1e-15);
+  EXPECT_NEAR(cmd.plate_position_m, 0.18, test::kAlgebraTol);
   EXPECT_TRUE(c.diagnostics().plate_target_clamped);
 }
 

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/controller.hpp"
 #include "aerobull/hw/control_loop.hpp"
 #include "aerobull/hw/hardware_params.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/px4_motor_sink.hpp"
-#include "hw_test_tolerances.hpp"
 #include "loop_test_support.hpp"
 
 namespace aerobull::hw {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/hw/hardware_params.hpp"
 #include "aerobull/hw/px4_motor_sink.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
-#include "hw_test_tolerances.hpp"
 #include "loop_test_support.hpp"
 
 namespace aerobull::hw {

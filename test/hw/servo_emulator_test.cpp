@@ -6,12 +6,12 @@
 #include <cmath>
 #include <string>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/hw/ax12a_emulator.hpp"
 #include "aerobull/hw/dynamixel_bus.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/serial_transport.hpp"
 #include "aerobull/hw/xl430_emulator.hpp"
-#include "hw_test_tolerances.hpp"
 
 namespace aerobull::hw {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <string>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/angles.hpp"
 #include "aerobull/hw/plate_servo_map.hpp"
 #include "aerobull/hw/px4_motor_map.hpp"
 #include "aerobull/hw/tilt_servo_map.hpp"
-#include "hw_test_tolerances.hpp"
 
 namespace aerobull::hw {
 namespace {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/angles.hpp"
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/motor_model.hpp"
@@ -140,9 +141,9 @@ TEST(Estimator, LatencyDelaysPoseAndRatesByWholeSteps) {
   const int now = 50;
   for (int n = 1; n <= now; ++n) estimator.push(sampleAt(n));
   const controller::State s = estimator.estimate(0.05, 0.2);
-  EXPECT_NEAR(s.p_WB_W.x(), (now - 10) * 1e-3, 1e-15);
-  EXPECT_NEAR(s.v_WB_W.y(), (now - 10) * 1e-3, 1e-15);
-  EXPECT_NEAR(s.w_B.z(), (now - 4) * 1e-3, 1e-15);
+  EXPECT_NEAR(s.p_WB_W.x(), (now - 10) * 1e-3, test::kReplayedSampleTol);
+  EXPECT_NEAR(s.v_WB_W.y(), (now - 10) * 1e-3, test::kReplayedSampleTol);
+  EXPECT_NEAR(s.w_B.z(), (now - 4) * 1e-3, test::kReplayedSampleTol);
   EXPECT_DOUBLE_EQ(s.plate_position_m, 0.05);
   EXPECT_DOUBLE_EQ(s.tilt_rad, 0.2);
   // off: the newest sample
@@ -150,7 +151,7 @@ TEST(Estimator, LatencyDelaysPoseAndRatesByWholeSteps) {
   estimator.configure(params, kDt_s);
   estimator.reset(sampleAt(0), 1);
   estimator.push(sampleAt(7));
-  EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 7e-3, 1e-15);
+  EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 7e-3, test::kReplayedSampleTol);
 }
 
 TEST(Estimator, NoiseHasTheConfiguredStandardDeviation) {

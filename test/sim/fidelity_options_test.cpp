@@ -203,7 +203,7 @@ TEST(MocapVelocity, HoldsThePoseBetweenSamplesAndRejectsRatesOutOfBounds) {
   }
   s.p_WB_W.x() = 8e-3;
   estimator.push(s);
-  EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 8e-3, 1e-15);
+  EXPECT_NEAR(estimator.estimate(0.0, 0.0).p_WB_W.x(), 8e-3, test::kReplayedSampleTol);
   params.mocap_rate_Hz = MocapBounds::kMaxRate_Hz + 1.0;
   EXPECT_THROW(estimator.configure(params, kDt_s), std::invalid_argument);
 }

@@ -154,7 +154,7 @@ TEST(Plant, TiltServoFollowsAtTheAx12aRate) {
   c.tilt_rad = 0.5;
   plant.step(c);
   const double rate = plant.config().tilt_servo.max_rate;
-  EXPECT_NEAR(plant.tiltGoal_rad(), rate * plant.controlPeriod_s(), 1e-12);
+  EXPECT_NEAR(plant.tiltGoal_rad(), rate * plant.controlPeriod_s(), test::kGeometryTolerance);
   // reached after 0.5 rad / 6.18 rad/s = 81 ms; the PD (30 Hz, damping 0.65) settles in ~40 ms
   for (int n = 0; n < 40; ++n) plant.step(c);
   EXPECT_DOUBLE_EQ(plant.tiltGoal_rad(), 0.5);
@@ -189,12 +189,12 @@ TEST(Plant, WallPoseAndContactDirection) {
   plant.setWallPose(pose);
   const int wall_body = mj_name2id(plant.model(), mjOBJ_BODY, names::kWallBody);
   const double* R_WS = plant.data()->xmat + 9 * wall_body;
-  EXPECT_NEAR(R_WS[0], std::cos(0.3), 1e-12);
-  EXPECT_NEAR(R_WS[6], -std::sin(0.3), 1e-12);
+  EXPECT_NEAR(R_WS[0], std::cos(0.3), test::kGeometryTolerance);
+  EXPECT_NEAR(R_WS[6], -std::sin(0.3), test::kGeometryTolerance);
   const int wall = mj_name2id(plant.model(), mjOBJ_GEOM, names::kWallGeom);
   const double* R_Wg = plant.data()->geom_xmat + 9 * wall;
-  EXPECT_NEAR(R_Wg[2], -std::cos(0.3), 1e-12);
-  EXPECT_NEAR(R_Wg[8], std::sin(0.3), 1e-12);
+  EXPECT_NEAR(R_Wg[2], -std::cos(0.3), test::kGeometryTolerance);
+  EXPECT_NEAR(R_Wg[8], std::sin(0.3), test::kGeometryTolerance);
   EXPECT_DOUBLE_EQ(plant.wallPose().inclination_rad, 0.3);
 }
 

@@ -5,9 +5,9 @@
 
 #include <functional>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/hw/dds/dds_topics.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
-#include "dds_test_tolerances.hpp"
 
 namespace aerobull::hw::dds::test {
 

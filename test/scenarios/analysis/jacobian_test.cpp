@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/scenarios/analysis/modal.hpp"
-#include "analysis_tolerances.hpp"
 #include "mass_spring.hpp"
 
 namespace aerobull::scenarios::analysis {

@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analysis_tolerances.hpp"
+#include "../../common/tolerances.hpp"
 #include "signals.hpp"
 
 namespace aerobull::scenarios::analysis {

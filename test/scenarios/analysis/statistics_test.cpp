@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analysis_tolerances.hpp"
+#include "../../common/tolerances.hpp"
 
 namespace aerobull::scenarios::analysis {
 namespace {

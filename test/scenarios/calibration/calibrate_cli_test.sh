@@ -62,7 +62,7 @@ for f in fitted.yaml residuals.md convergence.csv convergence.png calibration.js
 done
 ls -A "$tmp/fit1" | grep -q '^\.' && bad "temporary files left" || ok "no temporary files left"
 kx=$(sed -n 's/.*K_x_N_m: \([0-9.e+-]*\)}.*/\1/p' "$tmp/fit1/fitted.yaml")
-# kKxRecoveryTol_N_m of calibration_tolerances.hpp: 0.05 N / 0.6 m + 10 x 1e-3 x 30 N/m
+# kKxRecoveryTol_N_m of test/common/tolerances.hpp (calibration): 0.05 N / 0.6 m + 10 x 1e-3 x 30 N/m
 awk -v k="$kx" 'BEGIN { exit !(k > 22 - 0.3833 && k < 22 + 0.3833) }' \
   && ok "fitted K_x = $kx N/m (22 expected)" || { bad "fitted K_x = '$kx'"; cat "$tmp/fit1/fitted.yaml"; }
 grep -q '"command": "aerobull calibrate ' "$tmp/fit1/calibration.json" \

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/scenarios/calibration/calibrate.hpp"
 #include "aerobull/scenarios/runner.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 #include "aerobull/scenarios/sweep/grid.hpp"
-#include "calibration_tolerances.hpp"
 
 namespace aerobull::scenarios::calibration {
 namespace {

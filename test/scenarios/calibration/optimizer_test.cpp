@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "calibration_tolerances.hpp"
+#include "../../common/tolerances.hpp"
 
 namespace aerobull::scenarios::calibration {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "calibration_tolerances.hpp"
+#include "../../common/tolerances.hpp"
 
 namespace aerobull::scenarios::calibration {
 namespace {

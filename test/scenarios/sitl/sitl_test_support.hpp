@@ -44,7 +44,7 @@ inline double plateSpeed_m_s(const hw::PlateServoMapParams& map) {
 /// followed the goal instead of the emulator would be ~0.1 m off, far outside this slack.
 inline constexpr double kWallClockSlack_s = 0.15;
 
-/// Mean loop period within 10 % of nominal: as test/hw (hw_test_tolerances.hpp), the share of
+/// Mean loop period within 10 % of nominal: as test/hw (common/tolerances.hpp), the share of
 /// skipped deadlines a loaded 2-core machine may cause.
 inline constexpr double kMeanPeriodRelTol = 0.10;
 

@@ -173,12 +173,38 @@ TEST(Allocation, RandomInfeasibleWrenchesMeetOptimality) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> F1(-60.0, 60.0), F3(-20.0, 140.0), torque(-8.0, 8.0),
       tilt(-kPi / 2, kPi / 2);
+  int saturated_samples = 0;
   for (int k = 0; k < 1000; ++k) {
     Wrench w;
     w << F1(rng), 0.0, F3(rng), torque(rng), torque(rng), torque(rng) * 0.3;
     const AllocationMatrix H = allocationMatrix(g, r, tilt(rng));
-    expectKkt(H, w, allocate(H, w, b.lo, b.hi), b, k);
+    const AllocationResult a = allocate(H, w, b.lo, b.hi);
+    // the optimality check says something about the bounds only where one binds: the feasible
+    // samples are the exact-reproduction test's
+    if (a.saturated_count == 0) continue;
+    ++saturated_samples;
+    // the unbounded solution left the box, and a rotor reported saturated sits on its bound
+    const bool unbounded_outside = a.lambda_unbounded_rad2_s2.minCoeff() < b.lo ||
+                                   a.lambda_unbounded_rad2_s2.maxCoeff() > b.hi;
+    EXPECT_TRUE(unbounded_outside) << "sample " << k << " reports saturation inside the box";
+    int active = 0;
+    for (int i = 0; i < 8; ++i) {
+      const double l = a.lambda_rad2_s2[i];
+      if (a.saturation[i] == RotorSaturation::kLow &&
+          std::abs(l - b.lo) <= b.hi * test::kAlgebraTol) {
+        ++active;
+      }
+      if (a.saturation[i] == RotorSaturation::kHigh &&
+          std::abs(l - b.hi) <= b.hi * test::kAlgebraTol) {
+        ++active;
+      }
+    }
+    EXPECT_GE(active, 1) << "sample " << k << ": no bound active";
+    expectKkt(H, w, a, b, k);
   }
+  // the ranges reach well past the feasible set (forces to 140 N, torques to 8 N m): most
+  // samples must saturate (975 of 1000 with this seed), or this test checks little
+  EXPECT_GT(saturated_samples, 500);
 }
 
 }  // namespace

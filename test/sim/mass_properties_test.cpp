@@ -36,6 +36,13 @@ struct Fixture {
   }
 };
 
+/// The paper's CAD regression of the inertia about the CoM, typed from the paper (not through
+/// controller::InertiaRegression, so a changed coefficient there fails here):
+/// I_xx = 0.0444, I_yy = 0.49 l^2 + 0.0538, I_zz = 0.52 l^2 + 0.0795 kg m^2.
+Eigen::Vector3d paperInertiaDiagonal_kgm2(double l_m) {
+  return {0.0444, 0.49 * l_m * l_m + 0.0538, 0.52 * l_m * l_m + 0.0795};
+}
+
 TEST(MassProperties, TotalAndPlateMass) {
   const controller::VehicleMass mass;
   Fixture f;
@@ -61,27 +68,25 @@ TEST(MassProperties, ComShiftIsMsOverMTimesL) {
 }
 
 TEST(MassProperties, InertiaAtZeroMatchesTheRegressionExactly) {
-  const controller::InertiaRegression regression;
   Fixture f;
   f.pose(0.0, 0.0);
   const Eigen::Matrix3d I = compositeInertiaAboutCom_W(f.m.get(), f.d.get(), f.base);
-  const Eigen::Matrix3d paper = controller::inertia_kgm2(regression, 0.0);
+  const Eigen::Vector3d paper = paperInertiaDiagonal_kgm2(0.0);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(I(k, k) / paper(k, k), 1.0, kInertiaTypedRelativeTolerance) << "axis " << k;
+    EXPECT_NEAR(I(k, k) / paper[k], 1.0, kInertiaTypedRelativeTolerance) << "axis " << k;
   }
 }
 
 TEST(MassProperties, InertiaFollowsTheRegressionWithinTenPercent) {
-  const controller::InertiaRegression regression;
   Fixture f;
   double worst = 0.0;
   for (double l = 0.0; l <= 0.18 + 1e-12; l += 0.01) {
     for (double tilt : {0.0, kPi / 2.0, -kPi / 2.0}) {
       f.pose(l, tilt);
       const Eigen::Matrix3d I = compositeInertiaAboutCom_W(f.m.get(), f.d.get(), f.base);
-      const Eigen::Matrix3d paper = controller::inertia_kgm2(regression, l);
+      const Eigen::Vector3d paper = paperInertiaDiagonal_kgm2(l);
       for (int k = 0; k < 3; ++k) {
-        const double error = I(k, k) / paper(k, k) - 1.0;
+        const double error = I(k, k) / paper[k] - 1.0;
         worst = std::max(worst, std::abs(error));
         EXPECT_LE(std::abs(error), kInertiaRegressionRelativeTolerance)
             << "axis " << k << " l " << l << " tilt " << tilt;

@@ -142,8 +142,8 @@ TEST(Model, OnlyTheContactsThatMatterAreEnabled) {
   EXPECT_GE(crash_wall, 4);  // at least the four rotor pairs
 }
 
-TEST(ModelLoading, MissingFileGivesOneLineNamingTheFile) {
-  const std::string path = "/nonexistent/dir/no_such_model.xml";
+/// Loading `path` throws ModelLoadError with a one-line message that names the file.
+void expectOneLineErrorNaming(const std::string& path) {
   try {
     loadModel(path);
     FAIL() << "no exception";
@@ -154,17 +154,15 @@ TEST(ModelLoading, MissingFileGivesOneLineNamingTheFile) {
   }
 }
 
+TEST(ModelLoading, MissingFileGivesOneLineNamingTheFile) {
+  const std::string path = "/nonexistent/dir/no_such_model.xml";
+  expectOneLineErrorNaming(path);
+}
+
 TEST(ModelLoading, BrokenXmlGivesOneLineNamingTheFile) {
   const std::string path =
       test::writeTempFile("broken.xml", "<mujoco><worldbody><body name='a'></worldbody>");
-  try {
-    loadModel(path);
-    FAIL() << "no exception";
-  } catch (const ModelLoadError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(path), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
+  expectOneLineErrorNaming(path);
 }
 
 TEST(ModelLoading, SchemaErrorIsReported) {

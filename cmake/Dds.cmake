@@ -22,6 +22,8 @@ set(AEROBULL_PX4_MSGS VehicleOdometry ActuatorMotors OffboardControlMode Vehicle
 set(AEROBULL_PX4_IDL_DIR ${PROJECT_SOURCE_DIR}/hw/idl/px4_msgs/msg)
 set(_gen_dir ${PROJECT_BINARY_DIR}/generated/fastdds/px4_msgs/msg)
 set(_gen_sources)
+# fastddsgen (Java) runs crashed when two ran at once: one at a time (a Ninja job pool)
+set_property(GLOBAL APPEND PROPERTY JOB_POOLS aerobull_fastddsgen=1)
 foreach(msg IN LISTS AEROBULL_PX4_MSGS)
   set(_out ${_gen_dir}/${msg}.cxx ${_gen_dir}/${msg}.h ${_gen_dir}/${msg}PubSubTypes.cxx
            ${_gen_dir}/${msg}PubSubTypes.h)
@@ -32,6 +34,7 @@ foreach(msg IN LISTS AEROBULL_PX4_MSGS)
             > ${_gen_dir}/${msg}.fastddsgen.log
     DEPENDS ${AEROBULL_PX4_IDL_DIR}/${msg}.idl
     COMMENT "fastddsgen ${msg}.idl"
+    JOB_POOL aerobull_fastddsgen
     VERBATIM)
   list(APPEND _gen_sources ${_gen_dir}/${msg}.cxx ${_gen_dir}/${msg}PubSubTypes.cxx)
 endforeach()

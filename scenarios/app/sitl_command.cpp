@@ -1,6 +1,8 @@
 // aerobull sitl SCENARIO: the vehicle's 250 Hz loop (hw/) in wall-clock time against the MuJoCo
 // plant, motors through the PX4 normalisation, servos through the Dynamixel codecs over
 // pseudo-terminals to the emulators. Prints the flight and the loop timing statistics.
+// With --dds: the PX4 stand-in of a two-process SITL instead (px4_standin.hpp): the plant and the
+// emulators behind PX4's DDS topics, the loop left to `aerobull companion SCENARIO --dds`.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -16,6 +18,9 @@
 #include "aerobull/scenarios/sitl/sitl_rig.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
+#endif
+#if defined(AEROBULL_WITH_HW) && defined(AEROBULL_WITH_DDS)
+#include "aerobull/scenarios/sitl/px4_standin.hpp"
 #endif
 
 namespace aerobull::app {
@@ -34,6 +39,8 @@ struct SitlArgs {
   double rate_Hz = 250.0;
   bool hover = false;
   bool no_realtime = false;
+  bool dds = false;
+  int domain_id = 0;
 };
 
 /// One line per problem on stderr; true when the arguments fit the scenario and its model.
@@ -56,6 +63,46 @@ bool validate(const SitlArgs& args, const scenarios::Scenario& scenario) {
   return ok;
 }
 
+#ifdef AEROBULL_WITH_DDS
+/// The PX4 stand-in: prints the servo ptys and the companion's command line, then serves the
+/// DDS topics for the duration.
+int runStandIn(const SitlArgs& args, const scenarios::Scenario& scenario,
+               const std::string& scenario_arg) {
+  if (args.hover || args.plate_m) {
+    std::cerr << "aerobull sitl --dds: --hover and --plate-m belong to the companion (the "
+                 "references are its loop's)\n";
+    return kExitInvalidInput;
+  }
+  scenarios::sitl::StandInParams params;
+  params.domain_id = args.domain_id;
+  params.rate_Hz = args.rate_Hz;
+  params.realtime = !args.no_realtime;
+  const double duration_s = args.duration_s.value_or(scenario.duration_s());
+  try {
+    scenarios::sitl::Px4StandIn stand_in(scenario, params);
+    std::printf(
+        "aerobull sitl --dds: PX4 stand-in for %s, %.1f s wall-clock at %.0f Hz, DDS "
+        "domain %d, offboard-loss failsafe after %.1f s\n",
+        scenario.name.c_str(), duration_s, args.rate_Hz, args.domain_id,
+        params.offboard_loss_timeout_s);
+    std::printf("aerobull sitl --dds: tilt-port %s\n", stand_in.tiltPort().c_str());
+    std::printf("aerobull sitl --dds: plate-port %s\n", stand_in.platePort().c_str());
+    std::printf(
+        "aerobull sitl --dds: companion: aerobull companion %s --dds --domain-id %d "
+        "--tilt-port %s --plate-port %s\n",
+        scenario_arg.c_str(), args.domain_id, stand_in.tiltPort().c_str(),
+        stand_in.platePort().c_str());
+    std::fflush(stdout);
+    const scenarios::sitl::StandInResult result = stand_in.run(duration_s);
+    std::printf("%s", result.summary().c_str());
+    return result.simulation_error.empty() ? kExitOk : kExitUnstable;
+  } catch (const std::exception& e) {
+    std::cerr << "aerobull sitl --dds: " << sim::oneLine(e.what()) << "\n";
+    return kExitCouldNotRun;
+  }
+}
+#endif
+
 int runSitl(const Paths& paths, const SitlArgs& args) {
   scenarios::Scenario scenario;
   try {
@@ -69,6 +116,15 @@ int runSitl(const Paths& paths, const SitlArgs& args) {
   } catch (const sim::SimulationError& e) {
     std::cerr << "aerobull sitl: " << e.what() << "\n";
     return kExitCouldNotRun;
+  }
+  if (args.dds) {
+#ifdef AEROBULL_WITH_DDS
+    return runStandIn(args, scenario, args.scenario);
+#else
+    std::cerr << "aerobull sitl --dds: this build has no hw/ DDS link (libfastrtps-dev, "
+                 "fastddsgen; scripts/setup installs them)\n";
+    return kExitCouldNotRun;
+#endif
   }
 
   scenarios::sitl::SitlOptions options;
@@ -120,6 +176,11 @@ CommandRunner registerSitlCommand(CLI::App& app, const Paths& paths) {
   cmd->add_flag("--hover", args->hover, "hold the initial pose instead of flying the phases");
   cmd->add_flag("--no-realtime", args->no_realtime,
                 "do not ask for SCHED_FIFO / mlockall (normal priority)");
+  cmd->add_flag("--dds", args->dds,
+                "be the PX4 stand-in of a two-process SITL: plant, servo emulators (their ptys "
+                "printed) and PX4's DDS topics; the loop runs in `aerobull companion --dds`");
+  cmd->add_option("--domain-id", args->domain_id, "DDS domain id with --dds (default 0, PX4's)")
+      ->check(CLI::Range(0, 232));
   return [cmd, args, &paths] { return *cmd ? runSitl(paths, *args) : -1; };
 }
 

@@ -5,10 +5,18 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <optional>
+
+#include "aerobull/hw/realtime.hpp"
 
 namespace aerobull::hw::dds {
 
 namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+constexpr std::uint32_t kInitialAnnouncements = 50;
+constexpr std::uint32_t kInitialAnnouncementPeriod_ns = 100000000;  // 0.1 s
+}  // namespace
 
 void validateDomainId(int domain_id) {
   if (domain_id < 0 || domain_id > kMaxDomainId) {
@@ -23,7 +31,8 @@ void disableIntraprocessDelivery() {
   eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
-DdsParticipant::DdsParticipant(int domain_id, const std::string& name) : domain_id_(domain_id) {
+DdsParticipant::DdsParticipant(int domain_id, const std::string& name, int receive_fifo_priority)
+    : domain_id_(domain_id) {
   validateDomainId(domain_id);
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
@@ -40,9 +49,25 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& name) : domain_
   peer.port = 0;
   qos.wire_protocol().builtin.initialPeersList.push_back(peer);
   qos.wire_protocol().builtin.avoid_builtin_multicast = true;
+  // announce every 0.1 s for the first 5 s (default: 5 times, then every 3 s): a peer that
+  // starts up to 5 s later (the companion after the PX4 stand-in) is found in ~0.1 s, not after
+  // the next 3 s announcement
+  qos.wire_protocol().builtin.discovery_config.initial_announcements.count = kInitialAnnouncements;
+  qos.wire_protocol().builtin.discovery_config.initial_announcements.period =
+      eprosima::fastrtps::Duration_t(0, kInitialAnnouncementPeriod_ns);
 
-  participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(domain_id), qos);
+  {
+    // the participant's threads start here and inherit this thread's scheduling policy
+    std::optional<RealtimeScope> receive_priority;
+    if (receive_fifo_priority > 0) {
+      RealtimeParams realtime;
+      realtime.fifo_priority = receive_fifo_priority;
+      realtime.lock_memory = false;
+      receive_priority.emplace(realtime);
+    }
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        static_cast<fdds::DomainId_t>(domain_id), qos);
+  }
   if (participant_ == nullptr) {
     throw std::runtime_error("DDS: cannot create a participant on domain " +
                              std::to_string(domain_id));

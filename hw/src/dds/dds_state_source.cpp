@@ -19,6 +19,8 @@ DdsStateSource::DdsStateSource(DdsParticipant& participant, const DdsStateSource
 
 void DdsStateSource::onSample(const px4_msgs::msg::dds_::VehicleOdometry_& message) {
   received_.fetch_add(1);
+  const std::uint64_t now_us = clock_();
+  latency_.add(message.timestamp(), now_us);
   // out of order: not newer than what the loop already has
   if (any_accepted_ && message.timestamp_sample() <= newest_sample_us_) {
     out_of_order_.fetch_add(1);
@@ -26,7 +28,6 @@ void DdsStateSource::onSample(const px4_msgs::msg::dds_::VehicleOdometry_& messa
   }
   // late: the sample is older than the loop may use
   if (params_.max_age_s > 0.0) {
-    const std::uint64_t now_us = clock_();
     const double age_s = now_us > message.timestamp_sample()
                              ? 1e-6 * static_cast<double>(now_us - message.timestamp_sample())
                              : 0.0;

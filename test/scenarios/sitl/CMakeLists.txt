@@ -14,3 +14,13 @@ if(TARGET aerobull_sitl)
   target_compile_definitions(sitl_plate_travel_test PRIVATE
                              AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# the two-process SITL over the DDS link: the PX4 stand-in in the test, `aerobull companion
+# --dds` as a child process; about 10 s of wall-clock flight per case
+if(TARGET aerobull_sitl_dds)
+  aerobull_add_test(NAME sitl_dds_test SOURCES sitl_dds_test.cpp
+                    LIBS aerobull::sitl_dds LABELS fast TIMEOUT 120)
+  add_dependencies(sitl_dds_test aerobull)
+  target_compile_definitions(sitl_dds_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             AEROBULL_BINARY="$<TARGET_FILE:aerobull>")
+endif()

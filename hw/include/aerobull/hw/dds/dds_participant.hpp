@@ -44,8 +44,12 @@ void disableIntraprocessDelivery();
 class DdsParticipant {
  public:
   /// Throws std::invalid_argument for a bad domain id, std::runtime_error when Fast DDS cannot
-  /// create the participant.
-  DdsParticipant(int domain_id, const std::string& name);
+  /// create the participant. receive_fifo_priority > 0: Fast DDS's threads (the UDP receive
+  /// threads run the readers' callbacks) are created under SCHED_FIFO at that priority (they
+  /// inherit the creating thread's policy), so a sample for the loop does not wait behind
+  /// normal-priority work; pick it below the loop's. Refused without privileges (a warning on
+  /// stderr, normal priority). 0: the caller's policy.
+  DdsParticipant(int domain_id, const std::string& name, int receive_fifo_priority = 0);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "aerobull/hw/dds/dds_participant.hpp"
+#include "aerobull/hw/dds/latency_recorder.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
 #include "px4_msgs/msg/VehicleOdometryPubSubTypes.h"
 
@@ -39,6 +40,8 @@ class DdsStateSource final : public StateSource {
   /// Accepted by timestamp, then not usable (frame, NaN): counted by read().
   std::uint64_t unusableSamples() const { return inner_.unusableMessages(); }
   int matchedWriters() const { return reader_.matchedWriters(); }
+  /// Publish-to-receive latency of every sample (its timestamp against clock on arrival).
+  LatencySummary receiveLatency() const { return latency_.summary(); }
 
  private:
   void onSample(const px4_msgs::msg::dds_::VehicleOdometry_& message);
@@ -49,6 +52,7 @@ class DdsStateSource final : public StateSource {
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> out_of_order_{0};
   std::atomic<std::uint64_t> late_{0};
+  LatencyRecorder latency_;
   std::uint64_t newest_sample_us_ = 0;  // listener thread only
   bool any_accepted_ = false;           // listener thread only
   // last: it starts calling onSample as soon as it exists

@@ -52,7 +52,7 @@ endif()
 
 # the sweep (aerobull sweep) and software-in-the-loop (aerobull sitl, needs hw/) subsystems keep
 # their build descriptions beside their sources
-foreach(subsystem sweep sitl calibrate)
+foreach(subsystem sweep sitl calibrate stability)
   if(TARGET aerobull AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}.cmake)
   endif()

@@ -33,6 +33,7 @@ add_library(aerobull_sim
   src/stick_slip_friction.cpp
   src/apply_model_options.cpp
   src/plant.cpp
+  src/plant_snapshot.cpp
 )
 add_library(aerobull::sim ALIAS aerobull_sim)
 target_include_directories(aerobull_sim PUBLIC

@@ -60,6 +60,7 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths);
 CommandRunner registerModelCommands(CLI::App& app, const Paths& paths);
 CommandRunner registerSitlCommand(CLI::App& app, const Paths& paths);
 CommandRunner registerCalibrateCommand(CLI::App& app, const Paths& paths);
+CommandRunner registerStabilityCommand(CLI::App& app, const Paths& paths);
 
 /// Resolves a scenario argument: an existing path, or NAME -> scenarios_dir/NAME.yaml.
 std::string resolveScenarioPath(const Paths& paths, const std::string& arg);

@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
 
   const std::vector<CommandRunner> extra = {
       registerSweepCommands(app, paths), registerModelCommands(app, paths),
-      registerSitlCommand(app, paths), registerCalibrateCommand(app, paths)};
+      registerSitlCommand(app, paths), registerCalibrateCommand(app, paths),
+      registerStabilityCommand(app, paths)};
 
   try {
     app.parse(argc, argv);

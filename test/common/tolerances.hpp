@@ -35,4 +35,18 @@ inline constexpr double kDiscreteResponseTol_m_s = 1e-9;
 /// the Coulomb limit before the state flips; 5 % of mu_s N covers both.
 inline constexpr double kBreakawayRelTol = 0.05;
 
+// ---- closed-loop linearization (test/scenarios/stability/linearize_test.cpp) --------------
+/// Poles of the linearized hover loop vs the closed-form poles of the paper's gains with the
+/// model's mass and inertia, sampled at 250 Hz with a zero-order hold (exact discretization):
+/// the 5 %. What separates them is what the closed form leaves out: the 31 Hz
+/// tilt-servo PD between the commanded and the actual tilt, the tilt tube's reaction on pitch,
+/// the CoM height; 0.6 % at most in the shipped model. (The continuous-time poles differ by up
+/// to 8 % at 17-19 rad/s: the hold's half-period delay against K_w / I.)
+inline constexpr double kClosedFormPoleRelTol = 0.05;
+/// Growth rate of the least-damped linear mode of a loop made unstable on purpose vs the
+/// envelope growth of the nonlinear run (analysis::analyzeOscillation): the 20 %. The
+/// envelope fit of a few peaks on top of the estimator noise and the amplitude-dependent
+/// nonlinearity of the grown oscillation account for it.
+inline constexpr double kEnvelopeGrowthRelTol = 0.20;
+
 }  // namespace aerobull::test

@@ -24,7 +24,7 @@ if(TARGET aerobull)
   endforeach()
 endif()
 
-foreach(subsystem sweep sitl calibration)
+foreach(subsystem sweep sitl calibration stability)
   if(TARGET aerobull AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}/CMakeLists.txt)
     add_subdirectory(${subsystem})
   endif()

@@ -36,6 +36,8 @@ class AttitudeController {
 
   void reset() { e_I_.setZero(); }
   const Eigen::Vector3d& integralError() const { return e_I_; }
+  /// Sets the integral e_I [rad] (a linearization perturbing a copy of the controller).
+  void setIntegralError(const Eigen::Vector3d& e_I) { e_I_ = e_I; }
 
  private:
   ControlGains gains_;

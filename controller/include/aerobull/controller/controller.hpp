@@ -28,6 +28,10 @@ class Controller {
   void reset();
 
   const Diagnostics& diagnostics() const { return diagnostics_; }
+  /// The attitude integral e_I [rad], body frame; the only state update() carries over besides
+  /// the diagnostics. The setter is for a linearization of the closed loop.
+  const Eigen::Vector3d& attitudeIntegral() const { return attitude_.integralError(); }
+  void setAttitudeIntegral(const Eigen::Vector3d& e_I) { attitude_.setIntegralError(e_I); }
   const ControllerParams& params() const { return params_; }
   double maxRotorSpeed_rad_s() const { return omega_max_rad_s_; }
 

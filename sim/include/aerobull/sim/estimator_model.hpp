@@ -79,6 +79,18 @@ class EstimatorModel {
   /// position feedback (no delay, no noise) passed in [m], [rad].
   controller::State estimate(double plate_position_m, double tilt_rad);
 
+  /// The recorded true state `steps_back` physics steps ago (0: the newest, pushed after the
+  /// last physics step), 0 <= steps_back < historySize(). The mutable form is for a
+  /// linearization that perturbs a snapshot's delayed samples.
+  const controller::State& history(int steps_back) const { return delayed(steps_back); }
+  controller::State& history(int steps_back) {
+    const int size = static_cast<int>(history_.size());
+    return history_[static_cast<std::size_t>((head_ - steps_back + size) % size)];
+  }
+  int historySize() const { return static_cast<int>(history_.size()); }
+  /// Noise on or off from the next estimate() on.
+  void setNoiseEnabled(bool enabled) { params_.noise_enabled = enabled; }
+
   int poseDelaySteps() const { return pose_delay_steps_; }
   int angularVelocityDelaySteps() const { return rate_delay_steps_; }
   const EstimatorParams& params() const { return params_; }

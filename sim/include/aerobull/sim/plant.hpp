@@ -26,6 +26,7 @@
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/model_options.hpp"
 #include "aerobull/sim/motor_model.hpp"
+#include "aerobull/sim/plant_snapshot.hpp"
 #include "aerobull/sim/servo_model.hpp"
 #include "aerobull/sim/stick_slip_friction.hpp"
 #include "aerobull/sim/tilt_drive_model.hpp"
@@ -160,6 +161,19 @@ class Plant {
   /// Total model mass [kg] (MJCF).
   double totalMass_kg() const { return total_mass_kg_; }
   const PlantConfig& config() const { return config_; }
+
+  /// Everything that determines the plant's future (plant_snapshot.hpp). Allocates.
+  PlantSnapshot snapshot() const;
+  /// Back to `snapshot` (taken from this plant): the run continues byte-identically. Throws
+  /// std::invalid_argument for a snapshot of another model.
+  void restore(const PlantSnapshot& snapshot);
+  /// Restores a snapshot whose state was edited (a linearization's perturbation): then
+  /// mj_forward, the newest estimator entry becomes the (edited) true state, and the estimate
+  /// and the contact reading are recomputed from the edited state.
+  void restoreEdited(const PlantSnapshot& snapshot);
+  /// Switches the estimator noise on or off from the next estimate on (the linearization
+  /// turns it off; the delays stay).
+  void setEstimatorNoise(bool enabled) { estimator_.setNoiseEnabled(enabled); }
 
   /// For renderers and read-only tools; every change to the model goes through PlantConfig.
   const mjModel* model() const { return model_.get(); }

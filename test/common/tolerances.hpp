@@ -49,4 +49,9 @@ inline constexpr double kClosedFormPoleRelTol = 0.05;
 /// nonlinearity of the grown oscillation account for it.
 inline constexpr double kEnvelopeGrowthRelTol = 0.20;
 
+/// Poles of one linearization vs the same with 10x the finite-difference steps: the central
+/// difference's truncation (h^2) and the contact solver's tolerance (tol / h) would show as a
+/// difference; 1 % is far above the 1e-4 seen in contact.
+inline constexpr double kStepSizeAgreementRelTol = 0.01;
+
 }  // namespace aerobull::test

@@ -253,6 +253,25 @@ TEST(Linearize, UnstableModeGrowsAsTheNonlinearRun) {
               test::kEnvelopeGrowthRelTol * least.frequency_Hz);
 }
 
+TEST(Linearize, InContactTheModesDoNotDependOnTheStep) {
+  // the EE pressed on the wall (contact solver, noise and latency on): steps 10x larger give
+  // the same least-damped modes, so neither truncation nor the solver's tolerance shows
+  const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  ClosedLoop loop(s);
+  ASSERT_TRUE(loop.runUntil(settledPoint_s(loop, 1)));
+  ASSERT_TRUE(loop.plant().eeContact().in_contact);
+  LinearizationOptions coarse;
+  coarse.step_scale = 10.0;
+  const Linearization a = linearize(loop), b = linearize(loop, coarse);
+  // the three least-damped modes (the number of fast real modes vs pairs may differ)
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Complex sa(a.modes[i].s_re_per_s, std::abs(a.modes[i].s_im_per_s));
+    const analysis::Mode& mb = nearestMode(b.modes, sa);
+    const Complex sb(mb.s_re_per_s, std::abs(mb.s_im_per_s));
+    EXPECT_LE(std::abs(sa - sb), test::kStepSizeAgreementRelTol * std::abs(sa)) << i;
+  }
+}
+
 TEST(Linearize, RefusesAnEndedRunAndABadStep) {
   const Scenario s = hoverScenario(false);
   ClosedLoop loop(s);

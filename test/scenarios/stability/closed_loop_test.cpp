@@ -78,6 +78,23 @@ TEST(ClosedLoop, RestoredSnapshotContinuesBitForBit) {
   expectSameSeries(first, third);
 }
 
+TEST(ClosedLoop, RestoredSnapshotContinuesBitForBitWithEveryFidelityOption) {
+  // the state the fidelity options add: stick-slip (it writes the pair friction into mjModel
+  // before each physics step), the tilt drive's torque law, the mocap sample-and-hold and filter
+  Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  s.plant.stick_slip = true;
+  s.plant.tilt_drive = true;
+  s.plant.mocap_velocity = true;
+  ClosedLoop loop(s);
+  ASSERT_TRUE(loop.runUntil(3.0));
+  const ClosedLoopSnapshot at_T = loop.snapshot();
+  std::vector<Sample> first, second;
+  ASSERT_TRUE(loop.runUntil(5.0, &first));
+  loop.restore(at_T);
+  ASSERT_TRUE(loop.runUntil(5.0, &second));
+  expectSameSeries(first, second);
+}
+
 TEST(ClosedLoop, BranchesFromASnapshot) {
   // "what if delta_p were 1.0 from here": the branch pushes harder than the original
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);

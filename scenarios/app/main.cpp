@@ -38,12 +38,12 @@ int main(int argc, char** argv) {
 
   // in the order of `aerobull --help`
   const std::vector<CommandRunner> commands = {
-      registerRunCommand(app, paths),      registerListCommand(app, paths),
-      registerCheckCommand(app, paths),    registerGoldenCommand(app, paths),
-      registerRenderCommand(app, paths),   registerReportCommand(app, paths),
-      registerSweepCommands(app, paths),   registerModelCommands(app, paths),
-      registerSitlCommand(app, paths),     registerCalibrateCommand(app, paths),
-      registerCompanionCommand(app, paths)};
+      registerRunCommand(app, paths),       registerListCommand(app, paths),
+      registerCheckCommand(app, paths),     registerGoldenCommand(app, paths),
+      registerRenderCommand(app, paths),    registerReportCommand(app, paths),
+      registerSweepCommands(app, paths),    registerModelCommands(app, paths),
+      registerSitlCommand(app, paths),      registerCalibrateCommand(app, paths),
+      registerCompanionCommand(app, paths), registerStabilityCommand(app, paths)};
 
   try {
     app.parse(argc, argv);

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/gnuplot.hpp"
+#include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/plots.hpp"
 
 namespace aerobull::scenarios::calibration {

@@ -23,7 +23,7 @@ using test::HoverPoseSource;
 using test::RecordingPx4Publisher;
 using test::RecordingSink;
 
-/// Issue 6: 2 s at 250 Hz.
+/// 2 s at 250 Hz.
 constexpr double kRunDuration_s = 2.0;
 constexpr double kRate_Hz = 250.0;
 /// Fresh cycles before the state stops in the guard tests: enough for the controller to have

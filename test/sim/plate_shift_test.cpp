@@ -17,7 +17,7 @@ using test::ClosedLoop;
 using test::rotationAngle_rad;
 
 using controller::kRadToDeg;
-/// Issue 3: attitude within 2 deg while the plate moves.
+/// Attitude within 2 deg while the plate moves.
 constexpr double kAttitudeBudget_deg = 2.0;
 /// The plate must arrive: the screw drive tracks its goal to micrometres (plant test).
 constexpr double kPlateArrival_m = 1e-4;

@@ -1,4 +1,4 @@
-// Issue 6: a servo that stops answering (cut cable, lost power) is detected and reported within
+// A servo that stops answering (cut cable, lost power) is detected and reported within
 // a few cycles: the driver's reply monitor declares it lost after lost_after_missed_replies
 // consecutive misses, one read per 4 ms cycle.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 6: hover 5 s in wall-clock time through the vehicle's loop, with the emulated servos
+// Hover 5 s in wall-clock time through the vehicle's loop, with the emulated servos
 // and the plate commanded to 0.1 m. The lead screw moves the plate ~1 mm/s, so in 5 s it covers
 // ~5.1 mm; the test checks that it moves at exactly that speed (the emulator, not the plant,
 // is the servo) and that the flight stays within the hover budgets. The full travel to 0.1 m is

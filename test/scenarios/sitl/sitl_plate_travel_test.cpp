@@ -1,4 +1,4 @@
-// Issue 6: the plate moved to 0.1 m in hover through the emulated XL430 and its lead screw. It
+// The plate moved to 0.1 m in hover through the emulated XL430 and its lead screw. It
 // must arrive within the travel time the datasheet speed gives (0.1 m at ~1.02 mm/s, ~98 s)
 // and not sooner (which would mean the plant, not the emulated servo, moved it), while the
 // flight stays within the hover budgets. Slow: the travel is in wall-clock time.

@@ -3,15 +3,23 @@
 include(GoogleTest)
 
 # aerobull_add_test(NAME name SOURCES ... LIBS ... LABELS fast|slow [TIMEOUT s])
+# Debian's libfastrtps 2.9 frees a statistics reader it allocated as a larger type
+# (new-delete-type-mismatch inside the library, on every DataReader's deletion), which ASan
+# aborts on; the tests that run Fast DDS (also in the processes they start) switch that one check
+# off and keep every other one of the asan preset's options.
+set(AEROBULL_FASTDDS_TEST_ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0")
+
+# ENVIRONMENT: extra NAME=VALUE pairs for the test's process.
 function(aerobull_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main aerobull_warnings)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+                       ENVIRONMENT "${T_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(controller)

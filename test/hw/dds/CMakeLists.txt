@@ -5,7 +5,8 @@ aerobull_add_test(NAME hw_dds_cdr_golden_test SOURCES dds_cdr_golden_test.cpp
 aerobull_add_test(NAME hw_dds_offboard_handshake_test SOURCES offboard_handshake_test.cpp
                   LIBS aerobull::hw_dds LABELS fast)
 aerobull_add_test(NAME hw_dds_loopback_test SOURCES dds_loopback_test.cpp
-                  LIBS aerobull::hw_dds LABELS fast TIMEOUT 120)
+                  LIBS aerobull::hw_dds LABELS fast TIMEOUT 120
+                  ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
 # not a test: the latency benchmark (README "DDS link")
 add_executable(hw_dds_latency_bench dds_latency_bench.cpp)
 target_link_libraries(hw_dds_latency_bench PRIVATE aerobull::hw_dds aerobull_warnings)
@@ -33,7 +34,8 @@ if(CycloneDDS_FOUND AND AEROBULL_CYCLONE_IDLC)
   target_compile_options(hw_dds_cyclone_peer PRIVATE -Wall -Wextra)
 
   aerobull_add_test(NAME hw_dds_cyclone_interop_test SOURCES dds_cyclone_interop_test.cpp
-                    LIBS aerobull::hw_dds LABELS fast TIMEOUT 120)
+                    LIBS aerobull::hw_dds LABELS fast TIMEOUT 120
+                    ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
   add_dependencies(hw_dds_cyclone_interop_test hw_dds_cyclone_peer)
   target_compile_definitions(hw_dds_cyclone_interop_test PRIVATE
     AEROBULL_CYCLONE_PEER="$<TARGET_FILE:hw_dds_cyclone_peer>")

@@ -130,9 +130,11 @@ TEST_F(DdsLoopback, SinkPublishesMotorsHeartbeatAndHandshake) {
 
   controller::ActuatorCommand command;
   for (int i = 0; i < controller::kNumRotors; ++i) command.rotor_speed_rad_s[i] = 100.0 * (i + 1);
-  sink.write(command);
+  // written every poll, as the 250 Hz loop does: PX4's actuator QoS is best effort, so a single
+  // sample may be lost on a loaded machine
   ASSERT_TRUE(waitFor(
       [&] {
+        sink.write(command);
         std::lock_guard<std::mutex> lock(mutex);
         return !motors.empty() && !commands.empty() && heartbeats.load() > 0;
       },

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "rig_errors.hpp"
 #if defined(AEROBULL_WITH_HW) && defined(AEROBULL_WITH_DDS)
 #include "aerobull/hw/dynamixel_error.hpp"
 #include "aerobull/hw/transport.hpp"
@@ -88,15 +89,8 @@ int runCompanion(const Paths& paths, const CompanionArgs& args) {
     ::sigaction(SIGTERM, &action, nullptr);
     result = rig.run(duration_s);
     g_running_rig.store(nullptr);
-  } catch (const hw::DynamixelError& e) {
-    std::cerr << "aerobull companion: servo set-up failed: " << e.what() << "\n";
-    return kExitCouldNotRun;
-  } catch (const hw::TransportError& e) {
-    std::cerr << "aerobull companion: serial port: " << e.what() << "\n";
-    return kExitCouldNotRun;
-  } catch (const std::exception& e) {
-    std::cerr << "aerobull companion: " << sim::oneLine(e.what()) << "\n";
-    return kExitCouldNotRun;
+  } catch (const std::exception&) {
+    return reportRigFailure("aerobull companion");
   }
   std::printf("%s", result.summary().c_str());
   std::fflush(stdout);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "rig_errors.hpp"
 #ifdef AEROBULL_WITH_HW
 #include "aerobull/hw/dynamixel_error.hpp"
 #include "aerobull/hw/transport.hpp"
@@ -141,15 +142,8 @@ int runSitl(const Paths& paths, const SitlArgs& args) {
   try {
     scenarios::sitl::SitlRig rig(scenario, options);
     result = rig.run(duration_s);
-  } catch (const hw::DynamixelError& e) {
-    std::cerr << "aerobull sitl: servo set-up failed: " << e.what() << "\n";
-    return kExitCouldNotRun;
-  } catch (const hw::TransportError& e) {
-    std::cerr << "aerobull sitl: serial port: " << e.what() << "\n";
-    return kExitCouldNotRun;
-  } catch (const std::exception& e) {
-    std::cerr << "aerobull sitl: " << sim::oneLine(e.what()) << "\n";
-    return kExitCouldNotRun;
+  } catch (const std::exception&) {
+    return reportRigFailure("aerobull sitl");
   }
   std::printf("%s", result.summary().c_str());
   return result.ok() ? kExitOk : kExitUnstable;

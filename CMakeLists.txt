@@ -16,6 +16,9 @@ option(AEROBULL_CONTROLLER_ONLY "Build only controller/ and its tests" OFF)
 # others); a developer may narrow the list while one is in progress.
 set(AEROBULL_MODULES "sim;hw;render;models;scenarios" CACHE STRING "Modules to build besides controller")
 option(AEROBULL_BENCHMARKS "Build the Google Benchmark programs" ON)
+# GoogleTest's and Eigen's headers cost ~2 s each in every test file's compile; precompiled once
+# they are read in a fraction of that (test/CMakeLists.txt, the module tests only).
+option(AEROBULL_TEST_PCH "Precompile GoogleTest and Eigen once for the module tests" ON)
 
 include(cmake/Warnings.cmake)
 include(CTest)

@@ -22,22 +22,24 @@ set(AEROBULL_PX4_MSGS VehicleOdometry ActuatorMotors OffboardControlMode Vehicle
 set(AEROBULL_PX4_IDL_DIR ${PROJECT_SOURCE_DIR}/hw/idl/px4_msgs/msg)
 set(_gen_dir ${PROJECT_BINARY_DIR}/generated/fastdds/px4_msgs/msg)
 set(_gen_sources)
-# fastddsgen (Java) runs crashed when two ran at once: one at a time (a Ninja job pool)
-set_property(GLOBAL APPEND PROPERTY JOB_POOLS aerobull_fastddsgen=1)
+set(_gen_outputs)
+set(_idl_files)
 foreach(msg IN LISTS AEROBULL_PX4_MSGS)
-  set(_out ${_gen_dir}/${msg}.cxx ${_gen_dir}/${msg}.h ${_gen_dir}/${msg}PubSubTypes.cxx
-           ${_gen_dir}/${msg}PubSubTypes.h)
-  add_custom_command(
-    OUTPUT ${_out}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_dir}
-    COMMAND ${AEROBULL_FASTDDSGEN} -replace -d ${_gen_dir} ${AEROBULL_PX4_IDL_DIR}/${msg}.idl
-            > ${_gen_dir}/${msg}.fastddsgen.log
-    DEPENDS ${AEROBULL_PX4_IDL_DIR}/${msg}.idl
-    COMMENT "fastddsgen ${msg}.idl"
-    JOB_POOL aerobull_fastddsgen
-    VERBATIM)
+  list(APPEND _gen_outputs ${_gen_dir}/${msg}.cxx ${_gen_dir}/${msg}.h
+       ${_gen_dir}/${msg}PubSubTypes.cxx ${_gen_dir}/${msg}PubSubTypes.h)
   list(APPEND _gen_sources ${_gen_dir}/${msg}.cxx ${_gen_dir}/${msg}PubSubTypes.cxx)
+  list(APPEND _idl_files ${AEROBULL_PX4_IDL_DIR}/${msg}.idl)
 endforeach()
+# one fastddsgen (Java) run for every IDL file: the JVM start is most of its time, and two
+# runs at once crashed it
+add_custom_command(
+  OUTPUT ${_gen_outputs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_dir}
+  COMMAND ${AEROBULL_FASTDDSGEN} -replace -d ${_gen_dir} ${_idl_files}
+          > ${_gen_dir}/fastddsgen.log
+  DEPENDS ${_idl_files}
+  COMMENT "fastddsgen px4_msgs (${AEROBULL_PX4_MSGS})"
+  VERBATIM)
 
 # generated code: no project warning flags (it is not ours to fix)
 add_library(aerobull_px4_msgs_fastdds STATIC ${_gen_sources})

@@ -1,7 +1,8 @@
-// The plate moved to 0.1 m in hover through the emulated XL430 and its lead screw. It
-// must arrive within the travel time the datasheet speed gives (0.1 m at ~1.02 mm/s, ~98 s)
-// and not sooner (which would mean the plant, not the emulated servo, moved it), while the
-// flight stays within the hover budgets. Slow: the travel is in wall-clock time.
+// The plate moved 2 cm in hover through the emulated XL430 and its lead screw. It must
+// arrive within the travel time the datasheet speed gives (0.02 m at ~1.02 mm/s, ~20 s) and
+// not sooner (which would mean the plant, not the emulated servo, moved it), while the flight
+// stays within the hover budgets. Slow: the travel is in wall-clock time; 2 cm take 130 times the
+// wall-clock slack, enough to tell the lead screw's speed from any other.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,12 +13,13 @@
 namespace aerobull::scenarios::sitl {
 namespace {
 
-using test::kPlateTarget_m;
+/// Plate travel asked of the emulated XL430 [m].
+constexpr double kPlateTarget_m = 0.02;
 
 /// After the expected travel the run may go on this long before the test gives up [s].
 constexpr double kGiveUpAfter_s = 5.0;
 
-TEST(Sitl, PlateReaches10cmWithinTheLeadScrewTravelTime) {
+TEST(Sitl, PlateReaches2cmWithinTheLeadScrewTravelTime) {
   const Scenario scenario = test::hoverScenario();
   SitlOptions options = test::quietOptions();
   options.reference.hover = true;
@@ -36,7 +38,7 @@ TEST(Sitl, PlateReaches10cmWithinTheLeadScrewTravelTime) {
   std::printf("%s", result.summary().c_str());
 
   ASSERT_TRUE(result.plate_arrival_s.has_value()) << "plate at " << result.final_plate_m << " m";
-  std::printf("plate at 0.1 m after %.1f s (lead screw travel %.1f s)\n", *result.plate_arrival_s,
+  std::printf("plate at 0.02 m after %.1f s (lead screw travel %.1f s)\n", *result.plate_arrival_s,
               travel_s);
   // "arrived" is within the tolerance of the target: that much travel before the end
   const double arrival_s = (kPlateTarget_m - tolerance_m) / speed_m_s;

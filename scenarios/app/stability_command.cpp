@@ -42,9 +42,11 @@ int stability(const Paths& paths, const StabilityArgs& args) {
     for (const auto& m : e.messages()) std::cerr << m << "\n";
     return kExitInvalidInput;
   }
+  scenarios::stability::LinearizableScenario smooth =
+      scenarios::stability::linearizable(std::move(scenario));
   scenarios::RunOptions run_options;
   run_options.seed = args.seed;
-  scenarios::ClosedLoop loop(scenario, run_options);
+  scenarios::ClosedLoop loop(std::move(smooth.scenario), run_options);
 
   double target_s = 0.0;
   int phase = 0;
@@ -113,6 +115,7 @@ int stability(const Paths& paths, const StabilityArgs& args) {
   const bool unstable = !lin.modes.empty() && lin.modes.front().growth_rate_per_s > 0.0;
   if (args.json) {
     nlohmann::ordered_json j = scenarios::stability::linearizationJson(loop.scenario().name, shown);
+    j["replaced_for_linearization"] = smooth.replaced;
     if (phase_start) {
       j["benchmark"] = {
           {"phase", loop.scenario().phases[static_cast<std::size_t>(bench_phase)].name},
@@ -126,7 +129,9 @@ int stability(const Paths& paths, const StabilityArgs& args) {
     std::cout << "# " << loop.scenario().name << ", phase " << lin.phase_name
               << ", t = " << std::fixed << std::setprecision(3) << lin.time_s
               << " s: " << lin.A.rows() << " states, T = " << lin.period_s * 1000.0
-              << " ms, noise off\n\n";
+              << " ms, noise off\n";
+    for (const std::string& line : smooth.replaced) std::cout << "# replaced: " << line << "\n";
+    std::cout << "\n";
     std::cout << scenarios::analysis::formatModeTable(shown.modes);
     std::cout << "\n"
               << (unstable ? "UNSTABLE" : "stable") << ": least-damped mode "

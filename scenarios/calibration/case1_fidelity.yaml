@@ -24,4 +24,4 @@ paper_points:
   - {phase: push_0.8, delta_p_m: 0.8, force_N: 19, max_speed_ratio: 0.62, behaviour: "stable"}
   - {phase: push_1.0, delta_p_m: 1.0, force_N: 23, behaviour: "stable"}
   - {phase: push_1.2, delta_p_m: 1.2, force_N: 28, max_speed_ratio: 0.9, behaviour: "> 28 N, back rotors 0.9, front decreasing"}
-plant: {tilt_drive: true, mocap_velocity: true}
+plant: {base: ideal, tilt_drive: true, mocap_velocity: true}

@@ -36,6 +36,8 @@ constexpr const char* kRenamedKI = "KI_Nm_s";
 constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
 // 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
 constexpr double kEeDampingMax_N_s_m = 1e4;
+// the shipped plant options, in the models folder beside the MJCF (models/MODEL_CARD.md)
+constexpr const char* kShippedPlantFile = "plant.yaml";
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -169,30 +171,48 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
   }
 }
 
-void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
-  if (!r.isMap(n, "plant")) return;
-  r.checkKeys(n, "plant",
-              {"motor_lag",
-               "servo_rate_limits",
-               "estimator_noise",
-               "estimator_latency_s",
-               "ee_friction",
-               "ee_stiffness_N_m",
-               "ee_damping_N_s_m",
-               "ee_tip_height_m",
-               "hinge_height_m",
-               "back_thrust_offset_m",
-               "tilt_drive",
-               "tilt_backlash_deg",
-               "tilt_compliance_margin_deg",
-               "tilt_stiffness_Nm_per_rad",
-               "mocap_velocity",
-               "mocap_rate_Hz",
-               "velocity_cutoff_Hz",
-               "rotor_hover_speed_ratio",
-               "stick_slip",
-               "ee_static_friction",
-               "ee_kinetic_friction"});
+// The values of the shipped plant file's `plant:` keys a scenario may start from instead.
+enum class PlantBase { kShipped, kIdeal };
+
+// Reads a `plant:` map into p; returns the base it asks for (`base: shipped | ideal`, only in a
+// scenario: the shipped file itself has no base).
+PlantBase readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p, bool base_allowed) {
+  if (!r.isMap(n, "plant")) return PlantBase::kShipped;
+  PlantBase base = PlantBase::kShipped;
+  if (base_allowed && n["base"].IsDefined()) {
+    const std::string value = r.text(n, "plant", "base", false).value_or("shipped");
+    if (value == "ideal") {
+      base = PlantBase::kIdeal;
+    } else if (value != "shipped") {
+      r.error(n["base"], "plant.base", "unknown base '" + value + "'",
+              "shipped (models/plant.yaml) or ideal (every option off)");
+    }
+  }
+  std::vector<std::string> keys = {"motor_lag",
+                                   "servo_rate_limits",
+                                   "estimator_noise",
+                                   "estimator_latency_s",
+                                   "ee_friction",
+                                   "ee_stiffness_N_m",
+                                   "ee_damping_N_s_m",
+                                   "ee_tip_height_m",
+                                   "hinge_height_m",
+                                   "back_thrust_offset_m",
+                                   "tilt_drive",
+                                   "tilt_backlash_deg",
+                                   "tilt_compliance_margin_deg",
+                                   "tilt_stiffness_Nm_per_rad",
+                                   "tilt_resolution_deg",
+                                   "mocap_velocity",
+                                   "mocap_rate_Hz",
+                                   "velocity_cutoff_Hz",
+                                   "rotor_hover_speed_ratio",
+                                   "stick_slip",
+                                   "ee_static_friction",
+                                   "ee_kinetic_friction",
+                                   "base"};
+  if (!base_allowed) keys.pop_back();
+  r.checkKeys(n, "plant", keys);
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");
   p.estimator_noise = r.boolean(n, "plant", "estimator_noise");
@@ -217,6 +237,8 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   p.tilt_stiffness_Nm_per_rad =
       r.number(n, "plant", "tilt_stiffness_Nm_per_rad", bounds::kMinTiltStiffness_Nm_per_rad,
                bounds::kMaxTiltStiffness_Nm_per_rad, false);
+  p.tilt_resolution_deg = r.number(n, "plant", "tilt_resolution_deg", 0.0,
+                                   bounds::kMaxTiltResolution_rad * kRadToDeg, false);
   p.mocap_velocity = r.boolean(n, "plant", "mocap_velocity");
   p.mocap_rate_Hz = r.number(n, "plant", "mocap_rate_Hz", bounds::kMinMocapRate_Hz,
                              bounds::kMaxMocapRate_Hz, false);
@@ -236,6 +258,63 @@ void readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p) {
   p.rotor_hover_speed_ratio =
       r.number(n, "plant", "rotor_hover_speed_ratio", bounds::kMinHoverSpeedRatio,
                bounds::kMaxHoverSpeedRatio, false);
+  return base;
+}
+
+template <typename T>
+void overrideWith(std::optional<T>& base, const std::optional<T>& own) {
+  if (own) base = own;
+}
+
+// The scenario's own plant keys over the shipped ones, key by key.
+PlantOverrides merged(PlantOverrides base, const PlantOverrides& own) {
+  overrideWith(base.motor_lag, own.motor_lag);
+  overrideWith(base.servo_rate_limits, own.servo_rate_limits);
+  overrideWith(base.estimator_noise, own.estimator_noise);
+  overrideWith(base.estimator_latency_s, own.estimator_latency_s);
+  overrideWith(base.model.ee_friction, own.model.ee_friction);
+  overrideWith(base.model.ee_stiffness_N_m, own.model.ee_stiffness_N_m);
+  overrideWith(base.model.ee_damping_N_s_m, own.model.ee_damping_N_s_m);
+  overrideWith(base.ee_tip_height_m, own.ee_tip_height_m);
+  overrideWith(base.hinge_height_m, own.hinge_height_m);
+  overrideWith(base.back_thrust_offset_m, own.back_thrust_offset_m);
+  overrideWith(base.tilt_drive, own.tilt_drive);
+  overrideWith(base.tilt_backlash_deg, own.tilt_backlash_deg);
+  overrideWith(base.tilt_compliance_margin_deg, own.tilt_compliance_margin_deg);
+  overrideWith(base.tilt_stiffness_Nm_per_rad, own.tilt_stiffness_Nm_per_rad);
+  overrideWith(base.tilt_resolution_deg, own.tilt_resolution_deg);
+  overrideWith(base.mocap_velocity, own.mocap_velocity);
+  overrideWith(base.mocap_rate_Hz, own.mocap_rate_Hz);
+  overrideWith(base.velocity_cutoff_Hz, own.velocity_cutoff_Hz);
+  overrideWith(base.rotor_hover_speed_ratio, own.rotor_hover_speed_ratio);
+  overrideWith(base.stick_slip, own.stick_slip);
+  overrideWith(base.ee_static_friction, own.ee_static_friction);
+  overrideWith(base.ee_kinetic_friction, own.ee_kinetic_friction);
+  return base;
+}
+
+// models_dir/plant.yaml, the shipped (calibrated) plant options; a models folder without one
+// gives the ideal plant. Its problems are reported under its own path.
+PlantOverrides readShippedPlant(const std::string& models_dir, std::string& path_out,
+                                std::vector<std::string>& errors) {
+  PlantOverrides p;
+  path_out.clear();
+  if (models_dir.empty()) return p;
+  const fs::path path = fs::path(models_dir) / kShippedPlantFile;
+  if (!fs::is_regular_file(path)) return p;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  Reader r(path.string(), errors);
+  YAML::Node root = parseYamlDocument(text.str(), path.string());
+  if (!root.IsMap()) {
+    errors.push_back(path.string() + ":1: (file): expected a mapping with the key plant");
+    return p;
+  }
+  r.checkKeys(root, "", {"plant"});
+  if (root["plant"].IsDefined()) readPlant(r, root["plant"], p, false);
+  path_out = path.string();
+  return p;
 }
 
 Eigen::Vector3d positionLow() { return {-kHorizontalMax_m, -kHorizontalMax_m, kHeightMin_m}; }
@@ -344,7 +423,13 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
   }
   // controller first: plate_limit_m bounds the plate fields below
   if (root["controller"].IsDefined()) readGains(r, root["controller"], s.controller);
-  if (root["plant"].IsDefined()) readPlant(r, root["plant"], s.plant);
+  PlantOverrides own_plant;
+  PlantBase plant_base = PlantBase::kShipped;
+  if (root["plant"].IsDefined()) plant_base = readPlant(r, root["plant"], own_plant, true);
+  const PlantOverrides shipped_plant = plant_base == PlantBase::kShipped
+                                           ? readShippedPlant(models_dir, s.plant_base_path, errors)
+                                           : PlantOverrides{};
+  s.plant = merged(shipped_plant, own_plant);
   if (root["initial"].IsDefined() && r.isMap(root["initial"], "initial")) {
     const YAML::Node n = root["initial"];
     r.checkKeys(n, "initial", {"position_m", "yaw_deg", "plate_m"});

@@ -31,6 +31,9 @@ sim::PlantConfig plantConfigFor(const Scenario& scenario, std::uint64_t seed) {
   if (o.tilt_stiffness_Nm_per_rad) {
     config.tilt_drive.stiffness_Nm_per_rad = *o.tilt_stiffness_Nm_per_rad;
   }
+  if (o.tilt_resolution_deg) {
+    config.tilt_drive.resolution_rad = *o.tilt_resolution_deg * controller::kDegToRad;
+  }
   if (o.mocap_velocity) config.estimator.mocap_velocity = *o.mocap_velocity;
   if (o.mocap_rate_Hz) config.estimator.mocap_rate_Hz = *o.mocap_rate_Hz;
   if (o.velocity_cutoff_Hz) config.estimator.velocity_filter_cutoff_Hz = *o.velocity_cutoff_Hz;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
 
 namespace aerobull::scenarios {
@@ -60,6 +62,87 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
   }
   const Scenario c1 = loadScenario(kScenarios + "/case1.yaml", kModels);
   EXPECT_EQ(c1.paper_points.size(), 5u);  // contact, plate_forward, 0.8, 1.0, 1.2 m
+  // the shipped plant (models/plant.yaml) is the calibrated one
+  EXPECT_EQ(c1.plant_base_path, kModels + "/plant.yaml");
+  EXPECT_EQ(c1.plant.tilt_drive, std::optional<bool>(true));
+  EXPECT_EQ(c1.plant.mocap_velocity, std::optional<bool>(true));
+  EXPECT_TRUE(c1.plant.rotor_hover_speed_ratio.has_value());
+}
+
+// A models folder of its own: plant.yaml with the given text, the shipped scene beside it.
+class ShippedPlantFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("aerobull_plant_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void writePlant(const std::string& text) { std::ofstream(dir_ / "plant.yaml") << text; }
+  Scenario parse(const std::string& plant_line) const {
+    const std::string scene = kModels + "/scenes/pushing.xml";
+    return parseScenario("name: t\nscene: " + scene + "\n" + plant_line +
+                             "phases:\n  - {name: hover, duration_s: 2, waypoint_m: [0, 0, 1]}\n",
+                         "s.yaml", kScenarios, dir_.string());
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ShippedPlantFile, IsTheBaseAndTheScenariosOwnKeysOverrideItKeyByKey) {
+  writePlant("plant: {tilt_drive: true, rotor_hover_speed_ratio: 0.6, ee_tip_height_m: 0.01}\n");
+  const Scenario s = parse("plant: {ee_tip_height_m: 0.02}\n");
+  EXPECT_EQ(s.plant_base_path, (dir_ / "plant.yaml").string());
+  EXPECT_EQ(s.plant.tilt_drive, std::optional<bool>(true));
+  EXPECT_EQ(s.plant.rotor_hover_speed_ratio, std::optional<double>(0.6));
+  EXPECT_EQ(s.plant.ee_tip_height_m, std::optional<double>(0.02));
+  EXPECT_FALSE(s.plant.mocap_velocity.has_value());
+}
+
+TEST_F(ShippedPlantFile, BaseIdealLeavesEveryOptionUnset) {
+  writePlant("plant: {tilt_drive: true, rotor_hover_speed_ratio: 0.6}\n");
+  const Scenario s = parse("plant: {base: ideal, ee_tip_height_m: 0.02}\n");
+  EXPECT_TRUE(s.plant_base_path.empty());
+  EXPECT_FALSE(s.plant.tilt_drive.has_value());
+  EXPECT_FALSE(s.plant.rotor_hover_speed_ratio.has_value());
+  EXPECT_EQ(s.plant.ee_tip_height_m, std::optional<double>(0.02));
+}
+
+TEST_F(ShippedPlantFile, AModelsFolderWithoutOneGivesTheIdealPlant) {
+  const Scenario s = parse("");
+  EXPECT_TRUE(s.plant_base_path.empty());
+  EXPECT_FALSE(s.plant.tilt_drive.has_value());
+}
+
+TEST_F(ShippedPlantFile, ItsErrorsNameItsOwnPathAndField) {
+  writePlant("plant:\n  rotor_hover_speed_ratio: 0.9\n  base: ideal\n");
+  try {
+    parse("");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    const std::string file = (dir_ / "plant.yaml").string();
+    const auto has = [&](const std::string& start, const std::string& words) {
+      for (const std::string& m : e.messages()) {
+        if (m.rfind(start, 0) == 0 && m.find(words) != std::string::npos) return true;
+      }
+      return false;
+    };
+    EXPECT_EQ(e.messages().size(), 2u);
+    EXPECT_TRUE(has(file + ":2: plant.rotor_hover_speed_ratio", "0.75")) << e.what();
+    EXPECT_TRUE(has(file + ":3: plant.base", "unknown key")) << e.what();
+  }
+}
+
+TEST_F(ShippedPlantFile, AnUnknownBaseIsOneLineNamingBoth) {
+  try {
+    parse("plant: {base: calibrated}\n");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.messages().size(), 1u);
+    EXPECT_NE(e.messages()[0].find("plant.base"), std::string::npos) << e.messages()[0];
+    EXPECT_NE(e.messages()[0].find("shipped"), std::string::npos) << e.messages()[0];
+    EXPECT_NE(e.messages()[0].find("ideal"), std::string::npos) << e.messages()[0];
+  }
 }
 
 TEST(ScenarioLoader, UnknownKey) {

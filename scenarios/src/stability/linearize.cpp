@@ -241,6 +241,24 @@ double settledPoint_s(const ClosedLoop& loop, int index) {
   return loop.phaseStart_s(index) + std::min(settle, steps - 1) * dt;
 }
 
+LinearizableScenario linearizable(Scenario scenario) {
+  LinearizableScenario out;
+  PlantOverrides& plant = scenario.plant;
+  if (plant.tilt_drive.value_or(false)) {
+    plant.tilt_compliance_margin_deg = 0.0;
+    plant.tilt_backlash_deg = 0.0;
+    plant.tilt_resolution_deg = 0.0;
+    out.replaced.push_back(
+        "tilt drive: dead zone (compliance margin, backlash) and goal resolution set to 0");
+  }
+  if (plant.mocap_velocity.value_or(false)) {
+    plant.mocap_velocity = false;
+    out.replaced.push_back("mocap velocity: replaced by the delayed true velocity");
+  }
+  out.scenario = std::move(scenario);
+  return out;
+}
+
 Linearization linearize(ClosedLoop& loop, const LinearizationOptions& options) {
   if (!(options.step_scale > 0.0) || !std::isfinite(options.step_scale)) {
     throw std::invalid_argument("linearize: step_scale must be finite and > 0");
@@ -249,7 +267,7 @@ Linearization linearize(ClosedLoop& loop, const LinearizationOptions& options) {
   if (loop.plant().config().estimator.mocap_velocity) {
     throw std::invalid_argument(
         "linearize: the mocap velocity path (sample-and-hold, filter) is not part of the "
-        "linearized state; switch mocap_velocity off");
+        "linearized state; linearize linearizable(scenario) instead");
   }
   const auto wall_start = std::chrono::steady_clock::now();
   const ClosedLoopSnapshot original = loop.snapshot();

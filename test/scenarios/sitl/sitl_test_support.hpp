@@ -11,15 +11,19 @@
 
 namespace aerobull::scenarios::sitl::test {
 
-/// Case 1's vehicle, scene and plant (estimator noise and latency, motor lag on), hovering at
-/// its initial pose. Models from AEROBULL_MODELS when set, as for the `aerobull` command.
+/// Case 1's vehicle and scene with the ideal plant (estimator noise and latency, motor lag on;
+/// no fidelity option: the budgets below are the ideal plant's), hovering at its initial pose.
+/// Models from AEROBULL_MODELS when set, as for the `aerobull` command.
 inline Scenario hoverScenario() {
   const std::string source = AEROBULL_SOURCE_DIR;
   const char* models = std::getenv("AEROBULL_MODELS");
-  return loadScenario(source + "/scenarios/case1.yaml", models ? models : source + "/models");
+  Scenario s = loadScenario(source + "/scenarios/case1.yaml", models ? models : source + "/models");
+  s.plant = PlantOverrides{};
+  s.plant_base_path.clear();
+  return s;
 }
 
-/// The plate target of the SITL plate-travel test [m].
+/// The plate target of the SITL hover test [m].
 inline constexpr double kPlateTarget_m = 0.1;
 
 /// Hover budgets: the pure simulation's (test/sim/closed_loop_test.cpp: 1 cm, and 2 deg

@@ -281,5 +281,30 @@ TEST(Linearize, RefusesAnEndedRunAndABadStep) {
   EXPECT_THROW(phaseIndex(s, "nope"), std::invalid_argument);
 }
 
+TEST(Linearize, LinearizableReplacesOnlyTheDeadZoneResolutionAndMocapPath) {
+  Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  const LinearizableScenario ideal = linearizable(s);
+  EXPECT_TRUE(ideal.replaced.empty());
+  EXPECT_FALSE(ideal.scenario.plant.tilt_backlash_deg.has_value());
+
+  s.plant.tilt_drive = true;
+  s.plant.tilt_stiffness_Nm_per_rad = 8.9;
+  s.plant.tilt_backlash_deg = 1.0;
+  s.plant.mocap_velocity = true;
+  const LinearizableScenario smooth = linearizable(s);
+  EXPECT_EQ(smooth.replaced.size(), 2u);
+  const PlantOverrides& p = smooth.scenario.plant;
+  EXPECT_EQ(p.tilt_drive, std::optional<bool>(true));  // its P-law, damping and stall stay
+  EXPECT_EQ(p.tilt_stiffness_Nm_per_rad, std::optional<double>(8.9));
+  EXPECT_EQ(p.tilt_backlash_deg, std::optional<double>(0.0));
+  EXPECT_EQ(p.tilt_compliance_margin_deg, std::optional<double>(0.0));
+  EXPECT_EQ(p.tilt_resolution_deg, std::optional<double>(0.0));
+  EXPECT_EQ(p.mocap_velocity, std::optional<bool>(false));
+
+  // the raw scenario's mocap path is still refused
+  ClosedLoop loop(s);
+  EXPECT_THROW(linearize(loop), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace aerobull::scenarios::stability

@@ -36,9 +36,10 @@ struct Phase {
   bool isPush() const { return delta_p_m.has_value(); }
 };
 
-/// Plant options a scenario may override (defaults documented in models/MODEL_CARD.md); unset
-/// keeps the plant's default. plantConfigFor() (scenarios/scenario_plant.hpp) turns them into a
-/// sim::PlantConfig.
+/// Plant options (documented in models/MODEL_CARD.md); unset keeps sim::PlantConfig's default
+/// (the paper's ideal plant). A scenario's options are its own `plant:` keys over the shipped
+/// plant file models/plant.yaml (the calibrated options), unless it says `plant: {base: ideal}`.
+/// plantConfigFor() (scenarios/scenario_plant.hpp) turns them into a sim::PlantConfig.
 struct PlantOverrides {
   std::optional<bool> motor_lag;
   std::optional<bool> servo_rate_limits;
@@ -56,6 +57,7 @@ struct PlantOverrides {
   std::optional<double> tilt_backlash_deg;
   std::optional<double> tilt_compliance_margin_deg;
   std::optional<double> tilt_stiffness_Nm_per_rad;
+  std::optional<double> tilt_resolution_deg;
   // velocity from differenced motion capture (sim::EstimatorParams)
   std::optional<bool> mocap_velocity;
   std::optional<double> mocap_rate_Hz;
@@ -93,6 +95,8 @@ struct Scenario {
   InitialState initial;
   controller::ControllerParams controller;  ///< paper defaults with the file's overrides
   PlantOverrides plant;
+  /// The shipped plant file its options start from (models/plant.yaml); empty: the ideal plant.
+  std::string plant_base_path;
   std::vector<Phase> phases;
   std::vector<PaperPoint> paper_points;
 

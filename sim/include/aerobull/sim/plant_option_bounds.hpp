@@ -17,6 +17,8 @@ inline constexpr double kThrustOffset_m = 0.03;
 inline constexpr double kMaxComplianceMargin_rad = 0.0204;
 inline constexpr double kMaxBacklash_rad = 0.0349;
 inline constexpr double kMinTiltStiffness_Nm_per_rad = 2.29;
+/// Goal resolution [rad]: 0 (an ideal encoder) up to the AX-12A's 300 deg / 1024.
+inline constexpr double kMaxTiltResolution_rad = 0.005113;
 inline constexpr double kMaxTiltStiffness_Nm_per_rad = 36.6;
 
 /// Motion capture [Hz] (OptiTrack systems of the paper's kind) and the velocity low-pass [Hz]:

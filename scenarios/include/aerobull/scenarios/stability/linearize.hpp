@@ -74,6 +74,20 @@ struct Linearization {
 /// path is on; std::runtime_error when a perturbed step ends the run (a failure).
 Linearization linearize(ClosedLoop& loop, const LinearizationOptions& options = {});
 
+/// A scenario as the linearization can take it, and what was replaced to get it.
+struct LinearizableScenario {
+  Scenario scenario;
+  std::vector<std::string> replaced;  ///< one line per replaced option, for the user
+};
+
+/// Replaces the plant options that are not smooth, or not the same map every control period,
+/// by their smooth counterparts: the tilt drive's dead zone (compliance margin and backlash)
+/// and goal resolution become 0, its P-law, damping and stall limit stay; the mocap velocity
+/// path (sampled at its own rate, held, differenced) becomes the delayed true velocity. Finite
+/// differences across a dead zone or a rounding step measure the step, not a slope. The
+/// nonlinear runs keep every option; the replaced ones are in `replaced`.
+LinearizableScenario linearizable(Scenario scenario);
+
 /// Sim time of the settled point of phase `index`: its start plus settle_s (the start of the
 /// window the phase metrics use), or the phase's last step when settle_s is not shorter.
 double settledPoint_s(const ClosedLoop& loop, int index);

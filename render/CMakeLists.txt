@@ -39,6 +39,8 @@ else()
   set(AEROBULL_OSMESA_TARGET aerobull_osmesa)
 endif()
 
+add_subdirectory(process)
+
 add_library(aerobull_render
   src/camera_spec.cpp
   src/frame_clock.cpp
@@ -54,6 +56,6 @@ add_library(aerobull::render ALIAS aerobull_render)
 target_include_directories(aerobull_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(aerobull_render
-  PUBLIC mujoco::mujoco Threads::Threads
+  PUBLIC mujoco::mujoco Threads::Threads aerobull::process  # ffmpeg
   PRIVATE ${AEROBULL_OSMESA_TARGET} PNG::PNG aerobull_warnings)
 target_compile_features(aerobull_render PUBLIC cxx_std_17)

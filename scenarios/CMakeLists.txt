@@ -4,6 +4,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# gnuplot and the Slurm tools start through render/'s process library (render/process/); a
+# build without render/ still gets that library
+if(NOT TARGET aerobull_process)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/render/process ${PROJECT_BINARY_DIR}/render/process)
+endif()
+
 add_library(aerobull_scenario_core
   src/multi_message_error.cpp
   src/scenario_loader.cpp
@@ -11,7 +17,6 @@ add_library(aerobull_scenario_core
   src/metrics.cpp
   src/outputs.cpp
   src/phase_metrics_json.cpp
-  src/process.cpp
   src/gnuplot.cpp
   src/plots.cpp
   src/golden.cpp
@@ -22,7 +27,7 @@ target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       aerobull_analysis  # the per-phase statistics, oscillation, verdict
                       nlohmann_json::nlohmann_json  # oscillation_json.hpp
-                      PRIVATE yaml-cpp aerobull_warnings)
+                      PRIVATE yaml-cpp aerobull::process aerobull_warnings)
 
 if(TARGET aerobull_sim)
   add_library(aerobull_runner src/runner.cpp src/scenario_plant.cpp src/sample_recorder.cpp

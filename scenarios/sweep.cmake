@@ -14,7 +14,7 @@ add_library(aerobull::sweep ALIAS aerobull_sweep)
 target_include_directories(aerobull_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(aerobull_sweep PUBLIC aerobull::runner
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads aerobull::process
                       aerobull_warnings)
 
 # the command line of the subsystem: registerSweepCommands (app/sweep_command.cpp) and the

@@ -3,9 +3,7 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,9 +18,8 @@
 #include <string_view>
 #include <utility>
 
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/render/error.hpp"
-
-extern char** environ;  // NOLINT: POSIX global, passed on to ffmpeg unchanged
 
 namespace aerobull::render {
 
@@ -37,7 +34,6 @@ constexpr std::chrono::seconds kFinishTimeout{120};
 constexpr std::chrono::seconds kReapTimeout{2};
 // A push() waiting this long for a free buffer means ffmpeg stopped reading: fail, not hang.
 constexpr std::chrono::seconds kStallTimeout{60};
-constexpr std::chrono::milliseconds kReapPollInterval{5};
 
 // Pipe capacity asked for (Linux allows 1 MiB unprivileged); fewer, larger writes per frame.
 constexpr int kPipeCapacityBytes = 1 << 20;
@@ -60,39 +56,6 @@ std::string fpsText(double fps) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.6g", fps);
   return text;
-}
-
-// waits up to `timeout` for the child to exit; true and its status when it did
-bool waitForChild(pid_t pid, std::chrono::milliseconds timeout, int* status) {
-  const auto deadline = Clock::now() + timeout;
-  while (true) {
-    const pid_t r = ::waitpid(pid, status, WNOHANG);
-    if (r == pid) {
-      return true;
-    }
-    if (r < 0 && errno != EINTR) {
-      // ECHILD: the process ignores SIGCHLD, so the kernel reaped ffmpeg and its status is
-      // gone; it has exited, and a broken file would have shown up as EPIPE before
-      *status = 0;
-      return true;
-    }
-    if (Clock::now() >= deadline) {
-      return false;
-    }
-    std::this_thread::sleep_for(kReapPollInterval);
-  }
-}
-
-std::string describeStatus(int status) {
-  if (WIFEXITED(status)) {
-    return "exited with status " + std::to_string(WEXITSTATUS(status));
-  }
-  if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    const char* name = ::strsignal(sig);
-    return "was killed by signal " + std::to_string(sig) + " (" + (name ? name : "?") + ")";
-  }
-  return "ended with wait status " + std::to_string(status);
 }
 
 }  // namespace
@@ -155,14 +118,6 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
     }
     ::unlink(log_template.c_str());
 
-    // frames travel over a pipe; both ends close-on-exec so no other child inherits them
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) {
-      throw RenderError("video " + out + ": cannot create a pipe to ffmpeg: " + errnoText(errno));
-    }
-    pipe_fd_ = fds[1];
-    ::fcntl(pipe_fd_, F_SETPIPE_SZ, kPipeCapacityBytes);  // best effort: the default works too
-
     // raw rgb24 frames in, H.264 yuv420p MP4 out
     arguments_ = {settings_.ffmpeg_program,
                   "-hide_banner",
@@ -193,52 +148,21 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
                   "-f",
                   "mp4",
                   temp_path_};
-    std::vector<char*> argv;
-    argv.reserve(arguments_.size() + 1);
-    for (std::string& a : arguments_) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
 
-    // child: stdin from the pipe, stdout+stderr to the log, nothing else inherited, default
-    // signal handling whatever this process has set up
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd_, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd_, STDERR_FILENO);
-#if defined(__GLIBC__)
-#if __GLIBC_PREREQ(2, 34)
-    posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
-#endif
-#endif
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t no_signals;
-    sigemptyset(&no_signals);
-    posix_spawnattr_setsigmask(&attr, &no_signals);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-
-    const int spawn_error = ::posix_spawnp(&pid_, settings_.ffmpeg_program.c_str(), &actions, &attr,
-                                           argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    ::close(fds[0]);  // only ffmpeg reads: its exit must turn our writes into EPIPE
-    if (spawn_error != 0) {
-      pid_ = -1;
-      if (spawn_error == ENOENT) {
-        const char* path = std::getenv("PATH");
-        throw RenderError(
-            settings_.ffmpeg_program + ": not found on PATH (" +
-            (path != nullptr ? path : "unset") + ")" +
-            (settings_.ffmpeg_program == "ffmpeg" ? "; install the Debian package ffmpeg" : ""));
-      }
-      throw RenderError(settings_.ffmpeg_program + ": cannot start: " + errnoText(spawn_error));
+    // frames over a pipe into its stdin, stdout+stderr to the log
+    process::Redirects redirects;
+    redirects.stdin_pipe = true;
+    redirects.output_fd = log_fd_;
+    try {
+      child_ = std::make_unique<process::ChildProcess>(arguments_, redirects);
+    } catch (const process::ProcessError& e) {
+      throw RenderError(std::string(e.what()) +
+                        (e.notFound() && settings_.ffmpeg_program == "ffmpeg"
+                             ? "; install the Debian package ffmpeg"
+                             : ""));
     }
+    pipe_fd_ = child_->stdinFd();
+    ::fcntl(pipe_fd_, F_SETPIPE_SZ, kPipeCapacityBytes);  // best effort: the default works too
 
     // the bounded queue: every buffer starts free
     const auto n = static_cast<std::size_t>(settings_.queue_frames);
@@ -409,20 +333,17 @@ void VideoEncoder::finish() {
   if (failed_) {
     throwFailure();
   }
-  ::close(pipe_fd_);
+  child_->closeStdin();
   pipe_fd_ = -1;
 
   // ffmpeg must finish the file and exit 0
-  int status = 0;
-  if (!waitForChild(pid_, kFinishTimeout, &status)) {
+  if (!child_->waitFor(kFinishTimeout)) {
     failure_ = "it did not finish within " + std::to_string(kFinishTimeout.count()) +
                " s after its input ended";
     failed_ = true;
     throwFailure();
   }
-  reaped_ = true;
-  child_status_ = status;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (child_->exitCode() != 0) {
     failure_.clear();  // how it exited says it all
     failed_ = true;
     throwFailure();
@@ -440,23 +361,14 @@ void VideoEncoder::finish() {
 }
 
 std::string VideoEncoder::reapAndDescribe() {
-  if (pid_ <= 0) {
+  if (!child_) {
     return "never started";
   }
-  if (!reaped_) {
-    int status = 0;
-    if (!waitForChild(pid_, std::chrono::duration_cast<std::chrono::milliseconds>(kReapTimeout),
-                      &status)) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status, 0);
-      reaped_ = true;
-      child_status_ = status;
-      return "did not exit and was killed";
-    }
-    reaped_ = true;
-    child_status_ = status;
+  if (!child_->waitFor(kReapTimeout)) {
+    child_->kill();
+    return "did not exit and was killed";
   }
-  return describeStatus(child_status_);
+  return child_->describeExit();
 }
 
 void VideoEncoder::throwFailure() {
@@ -478,7 +390,7 @@ void VideoEncoder::throwFailure() {
     }
 
     // one line: what happened, how ffmpeg ended, what it said
-    std::string message = settings_.ffmpeg_program + " (pid " + std::to_string(pid_) +
+    std::string message = settings_.ffmpeg_program + " (pid " + std::to_string(pid()) +
                           ") failed while encoding " + settings_.output_path + " after " +
                           std::to_string(frames_pushed_) + " frames: ";
     if (!failure_.empty()) {
@@ -541,19 +453,14 @@ std::string VideoEncoder::lastErrorLine() const {
 }
 
 void VideoEncoder::abortChild() {
-  if (pid_ > 0 && !reaped_) {
-    ::kill(pid_, SIGKILL);
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    reaped_ = true;
-    child_status_ = status;
+  if (child_) {
+    child_->kill();
   }
 }
 
 void VideoEncoder::cleanup() noexcept {
-  if (pipe_fd_ >= 0 && !writer_.joinable()) {
-    ::close(pipe_fd_);
+  if (child_ && !writer_.joinable()) {
+    child_->closeStdin();
     pipe_fd_ = -1;
   }
   if (log_fd_ >= 0) {

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/scenarios/outputs.hpp"
-#include "aerobull/scenarios/process.hpp"
 
 namespace aerobull::scenarios {
 
@@ -16,10 +16,10 @@ void drawWithGnuplot(const std::string& dir_path, const std::string& file,
   const fs::path script = dir / ("." + file + ".gp");
   const fs::path log = dir / ("." + file + ".log");
   writeFileAtomically(script.string(), script_for(tmp_png.string()));
-  const int rc = runProgram({"gnuplot", script.string()}, log.string());
+  const int rc = process::runProgram({"gnuplot", script.string()}, log.string());
   std::error_code ec;
   fs::remove(script, ec);
-  if (rc == kProgramNotFound) {
+  if (rc == process::kProgramNotFound) {
     fs::remove(log, ec);
     throw std::runtime_error(
         "plots: gnuplot not found on PATH (scripts/setup installs gnuplot-nox)");

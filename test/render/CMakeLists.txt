@@ -3,9 +3,9 @@
 # ffmpeg/ffprobe programs on PATH. Every binary takes a few seconds: label fast.
 find_package(PNG REQUIRED)  # the PNG test reads files back with libpng
 aerobull_add_test(NAME render_unit_test
-  SOURCES frame_clock_test.cpp camera_spec_test.cpp overlay_format_test.cpp
+  SOURCES frame_clock_test.cpp camera_spec_test.cpp overlay_format_test.cpp process_test.cpp
           render_test_support.cpp
-  LIBS aerobull::render
+  LIBS aerobull::render aerobull::process
   LABELS fast)
 
 aerobull_add_test(NAME render_image_test

@@ -1,13 +1,9 @@
 #include "render_test_support.hpp"
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,7 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
-extern char** environ;  // NOLINT: POSIX global
+#include "aerobull/process/child_process.hpp"
 
 namespace aerobull::render::test {
 
@@ -182,40 +178,17 @@ std::pair<double, double> differenceCentroid(const Image& a, const Image& b, int
 
 ProgramResult runProgram(const std::vector<std::string>& argv) {
   ProgramResult result;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    return result;
+  process::Redirects redirects;
+  redirects.capture_stdout = true;
+  redirects.output_fd = STDERR_FILENO;  // its complaints show up in the test's log
+  try {
+    process::ChildProcess child(argv, redirects);
+    result.output = child.readOutput();
+    const int code = child.wait();
+    result.exit_code = code < 128 ? code : -1;
+  } catch (const process::ProcessError& e) {
+    ADD_FAILURE() << e.what();
   }
-  std::vector<char*> args;
-  std::vector<std::string> copy = argv;
-  for (std::string& a : copy) {
-    args.push_back(a.data());
-  }
-  args.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  pid_t pid = -1;
-  const int error = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (error != 0) {
-    ::close(fds[0]);
-    return result;
-  }
-  char buffer[4096];
-  ssize_t n = 0;
-  while ((n = ::read(fds[0], buffer, sizeof(buffer))) > 0 || (n < 0 && errno == EINTR)) {
-    if (n > 0) {
-      result.output.append(buffer, static_cast<std::size_t>(n));
-    }
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
 

@@ -64,7 +64,8 @@ struct ProgramResult {
   std::string output;  ///< its standard output
 };
 
-/// Runs argv[0] (looked up on PATH) with posix_spawnp, capturing standard output.
+/// Runs argv[0] (looked up on PATH) through process::ChildProcess, capturing standard output
+/// (a program that cannot start is a test failure).
 ProgramResult runProgram(const std::vector<std::string>& argv);
 
 /// A fresh directory under TMPDIR, removed with its contents at destruction.

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "aerobull/scenarios/process.hpp"
+#include "aerobull/process/child_process.hpp"
 
 namespace aerobull::scenarios::sweep {
 namespace {
@@ -83,8 +83,8 @@ std::string sbatchScript(const SlurmJob& job) {
 }
 
 std::string submitJob(const std::string& script_path, const std::string& log_path) {
-  const int rc = runProgram({"sbatch", "--parsable", script_path}, log_path);
-  if (rc == kProgramNotFound) {
+  const int rc = process::runProgram({"sbatch", "--parsable", script_path}, log_path);
+  if (rc == process::kProgramNotFound) {
     throw SlurmError(
         {"slurm: sbatch not found on PATH (install slurm-client, or run the sweep "
          "without --slurm)"});
@@ -107,8 +107,8 @@ void waitForJob(const std::string& job_id, const std::string& scratch_dir, doubl
   const std::string out = (fs::path(scratch_dir) / ".squeue.out").string();
   // sbatch --wait polls at 2, 8, 32 s; a short fixed interval ends the wait with the job
   for (;;) {
-    const int rc = runProgram({"squeue", "-h", "-j", job_id, "-o", "%T"}, out);
-    if (rc == kProgramNotFound)
+    const int rc = process::runProgram({"squeue", "-h", "-j", job_id, "-o", "%T"}, out);
+    if (rc == process::kProgramNotFound)
       throw SlurmError({"slurm: squeue not found on PATH (slurm-client)"});
     const std::vector<std::string> states = lines(readAll(out));
     // a finished job leaves the queue: no lines, or "Invalid job id" once slurmctld forgot it
@@ -122,7 +122,7 @@ void waitForJob(const std::string& job_id, const std::string& scratch_dir, doubl
 
 std::vector<TaskState> taskStates(const std::string& job_id, const std::string& scratch_dir) {
   const std::string out = (fs::path(scratch_dir) / ".scontrol.out").string();
-  const int rc = runProgram({"scontrol", "-o", "show", "job", job_id}, out);
+  const int rc = process::runProgram({"scontrol", "-o", "show", "job", job_id}, out);
   std::vector<TaskState> states;
   if (rc == 0) {
     for (const std::string& record : lines(readAll(out))) {

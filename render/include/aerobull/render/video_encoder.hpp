@@ -7,11 +7,13 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/render/image.hpp"
 
 namespace aerobull::render {
@@ -22,8 +24,8 @@ struct EncoderSettings {
   int width = 1280;         ///< [px], even (yuv420p halves the chroma resolution)
   int height = 720;         ///< [px], even
   double fps = 30.0;        ///< frames per second of playback [1/s]
-  /// Program to run, looked up on PATH like a shell would (posix_spawnp), but never through a
-  /// shell: arguments go in an argument vector.
+  /// Program to run, looked up on PATH like a shell would, but never through a shell
+  /// (process::ChildProcess): arguments go in an argument vector.
   std::string ffmpeg_program = "ffmpeg";
   std::string preset = "veryfast";  ///< x264 preset: veryfast encodes ~340 fps at 640x480 here
   int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51 worst
@@ -74,7 +76,7 @@ class VideoEncoder {
   void finish();
 
   /// Process id of ffmpeg (for diagnostics and for tests that kill it).
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_ ? child_->pid() : -1; }
   /// Frames accepted by push().
   std::int64_t framesPushed() const { return frames_pushed_; }
   const EncoderSettings& settings() const { return settings_; }
@@ -94,11 +96,9 @@ class VideoEncoder {
   std::size_t frame_bytes_ = 0;
   std::string temp_path_;
   std::vector<std::string> arguments_;
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int child_status_ = 0;
-  int pipe_fd_ = -1;  // write end of ffmpeg's stdin
-  int log_fd_ = -1;   // ffmpeg's stdout + stderr (an unlinked temporary file)
+  std::unique_ptr<process::ChildProcess> child_;  // ffmpeg
+  int pipe_fd_ = -1;                              // write end of ffmpeg's stdin (owned by child_)
+  int log_fd_ = -1;  // ffmpeg's stdout + stderr (an unlinked temporary file)
 
   // bounded queue: a fixed pool of frame buffers cycling between free and ready rings
   std::vector<std::vector<std::uint8_t>> buffers_;

@@ -16,3 +16,4 @@ add_test(NAME install_into_temp_prefix
                  -DPREFIX=${PROJECT_BINARY_DIR}/install_test -P
                  ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
 set_tests_properties(install_into_temp_prefix PROPERTIES LABELS "install" TIMEOUT 300)
+include(${CMAKE_CURRENT_LIST_DIR}/Package.cmake)

@@ -200,6 +200,19 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay* overlay,
                                Image& out) {
+  renderBottomUp(m, d, overlay, bottom_up_.data());
+
+  // OpenGL rows are bottom-up; images and videos are top-down
+  out.resize(settings_.width, settings_.height);
+  const std::size_t stride = static_cast<std::size_t>(settings_.width) * 3U;
+  const auto rows = static_cast<std::size_t>(settings_.height);
+  for (std::size_t y = 0; y < rows; ++y) {
+    std::memcpy(out.rgb.data() + y * stride, bottom_up_.data() + (rows - 1 - y) * stride, stride);
+  }
+}
+
+void OffscreenRenderer::renderBottomUp(const mjModel* m, const mjData* d, const Overlay* overlay,
+                                       std::uint8_t* rgb) {
   if (!(shapeOf(m) == shape_)) {
     throw RenderError(
         "renderer: model structure differs from the one the renderer was created for "
@@ -234,19 +247,13 @@ void OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay*
 
   // tightly packed rows: a width*3 row is not a multiple of GL's default 4-byte alignment
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
+  // (synchronous: with llvmpipe the frame is drawn on the CPU, so a pixel buffer object would
+  // only add a copy; the overlap comes from encoding on other threads)
+  mjr_readPixels(rgb, nullptr, viewport, &context_);
   if (const int error = mjr_getError(); error != 0) {
     char text[64];
     std::snprintf(text, sizeof(text), "0x%x", static_cast<unsigned>(error));
     throw RenderError(std::string("renderer: OpenGL error ") + text + " while rendering a frame");
-  }
-
-  // OpenGL rows are bottom-up; images and videos are top-down
-  out.resize(settings_.width, settings_.height);
-  const std::size_t stride = static_cast<std::size_t>(settings_.width) * 3U;
-  const auto rows = static_cast<std::size_t>(settings_.height);
-  for (std::size_t y = 0; y < rows; ++y) {
-    std::memcpy(out.rgb.data() + y * stride, bottom_up_.data() + (rows - 1 - y) * stride, stride);
   }
 }
 

@@ -79,6 +79,9 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
   if (settings_.queue_frames < 1) {
     throw RenderError("video " + out + ": queue_frames must be >= 1");
   }
+  if (settings_.threads < 0) {
+    throw RenderError("video " + out + ": threads must be >= 0 (0: x264 chooses)");
+  }
   frame_bytes_ = Image::bytesFor(settings_.width, settings_.height);
 
   // the temporary file proves up front that the output location is writable
@@ -134,20 +137,14 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
                   fpsText(settings_.fps),
                   "-i",
                   "pipe:0",
-                  "-an",
-                  "-c:v",
-                  "libx264",
-                  "-preset",
-                  settings_.preset,
-                  "-crf",
-                  std::to_string(settings_.crf),
-                  "-pix_fmt",
-                  "yuv420p",
-                  "-movflags",
-                  "+faststart",
-                  "-f",
-                  "mp4",
-                  temp_path_};
+                  "-an"};
+    if (settings_.bottom_up) {
+      arguments_.insert(arguments_.end(), {"-vf", "vflip"});
+    }
+    arguments_.insert(arguments_.end(),
+                      {"-c:v", "libx264", "-preset", settings_.preset, "-crf",
+                       std::to_string(settings_.crf), "-threads", std::to_string(settings_.threads),
+                       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_path_});
 
     // frames over a pipe into its stdin, stdout+stderr to the log
     process::Redirects redirects;
@@ -169,6 +166,7 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
     buffers_.assign(n, std::vector<std::uint8_t>(frame_bytes_));
     free_ring_.resize(n);
     ready_ring_.resize(n);
+    copies_.assign(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
       free_ring_[i] = static_cast<int>(i);
     }
@@ -208,41 +206,57 @@ void VideoEncoder::push(const Image& image) {
 }
 
 void VideoEncoder::push(const std::uint8_t* rgb, std::size_t size) {
-  if (finished_) {
-    throw RenderError("video " + settings_.output_path + ": push() after finish()");
-  }
   if (size != frame_bytes_) {
     throw RenderError("video " + settings_.output_path + ": frame has " + std::to_string(size) +
                       " bytes, expected " + std::to_string(frame_bytes_));
   }
+  std::uint8_t* buffer = acquire();
+  std::memcpy(buffer, rgb, size);  // the buffer is ours until submitted: no lock held
+  submit();
+}
+
+std::uint8_t* VideoEncoder::acquire() {
+  if (finished_) {
+    throw RenderError("video " + settings_.output_path + ": frame after finish()");
+  }
+  if (acquired_ >= 0) {
+    throw RenderError("video " + settings_.output_path +
+                      ": acquire() again before submit() of the last buffer");
+  }
 
   // take a free buffer, waiting while the writer catches up
-  int index = -1;
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const bool got =
-        buffer_free_.wait_for(lock, kStallTimeout, [this] { return free_count_ > 0 || failed_; });
-    if (!got) {
-      failWith("it has not read a frame for " + std::to_string(kStallTimeout.count()) + " s");
-    }
-    if (failed_) {
-      lock.unlock();
-      throwFailure();
-    }
-    index = free_ring_[free_head_];
-    free_head_ = (free_head_ + 1) % free_ring_.size();
-    --free_count_;
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool got =
+      buffer_free_.wait_for(lock, kStallTimeout, [this] { return free_count_ > 0 || failed_; });
+  if (!got) {
+    failWith("it has not read a frame for " + std::to_string(kStallTimeout.count()) + " s");
   }
+  if (failed_) {
+    lock.unlock();
+    throwFailure();
+  }
+  acquired_ = free_ring_[free_head_];
+  free_head_ = (free_head_ + 1) % free_ring_.size();
+  --free_count_;
+  return buffers_[static_cast<std::size_t>(acquired_)].data();
+}
 
-  // the buffer is ours until queued: copy without holding the lock
-  std::memcpy(buffers_[static_cast<std::size_t>(index)].data(), rgb, size);
+void VideoEncoder::submit(int copies) {
+  if (acquired_ < 0) {
+    throw RenderError("video " + settings_.output_path + ": submit() without acquire()");
+  }
+  if (copies < 1) {
+    throw RenderError("video " + settings_.output_path + ": a frame is submitted >= 1 times");
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    ready_ring_[(ready_head_ + ready_count_) % ready_ring_.size()] = index;
+    copies_[static_cast<std::size_t>(acquired_)] = copies;
+    ready_ring_[(ready_head_ + ready_count_) % ready_ring_.size()] = acquired_;
     ++ready_count_;
   }
+  acquired_ = -1;
   frame_ready_.notify_one();
-  ++frames_pushed_;
+  frames_pushed_ += copies;
 }
 
 void VideoEncoder::writerLoop() {
@@ -267,11 +281,16 @@ void VideoEncoder::writerLoop() {
       --ready_count_;
     }
 
-    // send it whole; pipes take partial writes
-    const std::uint8_t* data = buffers_[static_cast<std::size_t>(index)].data();
-    std::size_t left = frame_bytes_;
+    // send it whole, as many times as it stands for; pipes take partial writes
+    const std::uint8_t* frame = buffers_[static_cast<std::size_t>(index)].data();
+    const std::size_t total =
+        frame_bytes_ * static_cast<std::size_t>(copies_[static_cast<std::size_t>(index)]);
+    std::size_t sent = 0;
     int error = 0;
-    while (left > 0) {
+    while (sent < total) {
+      const std::size_t offset = sent % frame_bytes_;
+      const std::uint8_t* data = frame + offset;
+      const std::size_t left = frame_bytes_ - offset;
       const ssize_t n = ::write(pipe_fd_, data, left);
       if (n < 0) {
         if (errno == EINTR) {
@@ -280,8 +299,7 @@ void VideoEncoder::writerLoop() {
         error = errno;
         break;
       }
-      data += n;
-      left -= static_cast<std::size_t>(n);
+      sent += static_cast<std::size_t>(n);
     }
     if (error != 0) {
       // consume the SIGPIPE our write raised, so it is not left pending

@@ -20,6 +20,9 @@ VideoRecorder::VideoRecorder(const mjModel* m, VideoSettings settings)
     es.width = settings_.render.width;
     es.height = settings_.render.height;
     es.fps = settings_.fps;
+    // frames go straight from glReadPixels into the encoder's buffer, bottom-up, unless the
+    // PNG export needs them top-down anyway
+    es.bottom_up = settings_.frames_dir.empty();
     encoder_ = std::make_unique<VideoEncoder>(std::move(es));
   }
   if (!settings_.frames_dir.empty()) {
@@ -36,14 +39,17 @@ int VideoRecorder::onStep(const mjModel* m, const mjData* d, const Overlay& over
   }
 
   // one picture, repeated when the step spanned several frame periods
+  if (!frames_) {
+    renderer_->renderBottomUp(m, d, &overlay, encoder_->acquire());
+    encoder_->submit(due);
+    return due;
+  }
   renderer_->render(m, d, &overlay, frame_);
   for (int i = 0; i < due; ++i) {
     if (encoder_) {
       encoder_->push(frame_);
     }
-    if (frames_) {
-      frames_->write(frame_);
-    }
+    frames_->write(frame_);
   }
   return due;
 }

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "aerobull/render/error.hpp"
 #include "aerobull/render/frame_clock.hpp"
+#include "aerobull/render/offscreen_renderer.hpp"
 #include "aerobull/render/video_encoder.hpp"
 #include "aerobull/render/video_recorder.hpp"
 #include "render_test_support.hpp"
@@ -100,6 +102,66 @@ TEST(Video, ShortSceneRendersToPlayableMp4) {
   EXPECT_NEAR(static_cast<double>(frames), kDuration_s * kFps, 1.0);
   // only the video: the temporary file was renamed, nothing else left behind
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"slider.mp4"});
+}
+
+// The video path reads frames bottom-up straight into the encoder's buffers and lets ffmpeg
+// flip them: the first decoded frame must be the still of the same state, upright.
+TEST(Video, FramesReachTheVideoUprightWithoutACopy) {
+  auto sim = test::loadSim(test::kSliderSceneXml);
+  ASSERT_TRUE(sim);
+  test::TempDir dir;
+  const std::string out = dir.file("upright.mp4");
+  const Overlay overlay = makeScenarioOverlay("approach", 0.0, 0.0, 0.0);
+  VideoSettings vs = videoSettings(out);
+  {
+    VideoRecorder recorder(sim->m, vs);
+    ASSERT_TRUE(recorder.encoder()->settings().bottom_up);
+    ASSERT_EQ(recorder.onStep(sim->m, sim->d, overlay), 1);
+    recorder.finish();
+  }
+  OffscreenRenderer renderer(sim->m, vs.render);
+  const Image still = renderer.render(sim->m, sim->d, &overlay);
+
+  const test::ProgramResult decoded =
+      test::runProgram({"ffmpeg", "-v", "error", "-i", out, "-frames:v", "1", "-f", "rawvideo",
+                        "-pix_fmt", "rgb24", "pipe:1"});
+  ASSERT_EQ(decoded.exit_code, 0);
+  ASSERT_EQ(decoded.output.size(), still.rgb.size());
+  Image frame;
+  frame.resize(kWidth, kHeight);
+  std::copy(decoded.output.begin(), decoded.output.end(), frame.rgb.begin());
+  Image flipped;
+  flipped.resize(kWidth, kHeight);
+  for (int y = 0; y < kHeight; ++y) {
+    std::copy_n(still.pixel(0, kHeight - 1 - y), 3 * kWidth, flipped.rgb.begin() + 3 * kWidth * y);
+  }
+  // yuv420p halves the chroma resolution and crf 20 is lossy: compare with a wide per-channel
+  // tolerance, and demand that the upright still explains the frame far better than its mirror
+  constexpr int kCodecTolerance = 40;
+  constexpr std::int64_t kMirrorMargin = 10;
+  const std::int64_t upright = test::differingPixels(frame, still, kCodecTolerance);
+  const std::int64_t mirrored = test::differingPixels(frame, flipped, kCodecTolerance);
+  EXPECT_GT(mirrored, 0) << "the scene is symmetric top to bottom: the test proves nothing";
+  EXPECT_LT(upright * kMirrorMargin, mirrored) << upright << " vs mirrored " << mirrored;
+}
+
+// a buffer submitted with copies = n stands for n frames of the video, sent without copying
+TEST(Video, OneSubmittedBufferCanStandForSeveralFrames) {
+  test::TempDir dir;
+  EncoderSettings es;
+  es.output_path = dir.file("repeated.mp4");
+  es.width = 64;
+  es.height = 48;
+  VideoEncoder encoder(es);
+  std::uint8_t* buffer = encoder.acquire();
+  std::fill_n(buffer, Image::bytesFor(es.width, es.height), std::uint8_t{128});
+  EXPECT_THROW(encoder.acquire(), RenderError);  // one buffer at a time
+  encoder.submit(3);
+  std::fill_n(encoder.acquire(), Image::bytesFor(es.width, es.height), std::uint8_t{30});
+  encoder.submit();
+  EXPECT_EQ(encoder.framesPushed(), 4);
+  encoder.finish();
+  EXPECT_EQ(probe(es.output_path).at("nb_read_frames"), "4");
 }
 
 TEST(Video, KillingFfmpegMidRunIsAClearError) {

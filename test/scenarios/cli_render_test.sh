@@ -29,6 +29,16 @@ expected=$((duration_s * fps))
 pngs=$(ls "$tmp/frames" | grep -c '\.png$')
 [[ $pngs == "$frames" ]] && ok "one PNG per video frame ($pngs)" || bad "$pngs PNGs for $frames frames"
 
+# filming never changes the run: the time series with and without a video (through the PNG
+# path above and through the encoder's zero-copy path) are byte-identical
+"$bin" run "$data/short_push.yaml" --out "$tmp/plain" --no-plots >"$tmp/o" 2>"$tmp/e"
+"$bin" run "$data/short_push.yaml" --out "$tmp/video" --no-plots --video "$tmp/video.mp4" \
+  --width $w --height $h --fps $fps >"$tmp/o" 2>"$tmp/e"
+cmp -s "$tmp/plain/timeseries.csv" "$tmp/run/timeseries.csv" &&
+  cmp -s "$tmp/plain/timeseries.csv" "$tmp/video/timeseries.csv" &&
+  ok "timeseries.csv byte-identical with and without --video" ||
+  bad "--video changed timeseries.csv"
+
 # a still at t = 3 s
 "$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/still.png" >"$tmp/o" 2>"$tmp/e"; rc=$?
 magic=$(head -c 8 "$tmp/still.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')

@@ -80,6 +80,11 @@ class OffscreenRenderer {
   /// As above, returning a new image.
   Image render(const mjModel* m, const mjData* d, const Overlay* overlay = nullptr);
 
+  /// As render(), but straight into `rgb` (width x height x 3 bytes) in OpenGL's row order,
+  /// bottom-up: the video path hands the encoder's own buffer here, and ffmpeg flips the rows
+  /// (VideoEncoder's bottom_up), so a frame is copied once, by glReadPixels, and never flipped.
+  void renderBottomUp(const mjModel* m, const mjData* d, const Overlay* overlay, std::uint8_t* rgb);
+
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
   const RenderSettings& settings() const { return settings_; }

@@ -29,6 +29,14 @@ struct EncoderSettings {
   std::string ffmpeg_program = "ffmpeg";
   std::string preset = "veryfast";  ///< x264 preset: veryfast encodes ~340 fps at 640x480 here
   int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51 worst
+  /// x264 threads. One: the renderer (llvmpipe) already keeps every core busy, and x264's frame
+  /// threads cost a third more CPU for the same file at 640x480 (5.3 -> 3.5 ms per frame here),
+  /// while one thread still encodes faster than the renderer draws (~140 fps at 640x480, ~70 at
+  /// 1280x720 on this 2-core machine). 0: x264 chooses.
+  int threads = 1;
+  /// Rows arrive bottom-up (OpenGL's order, OffscreenRenderer::renderBottomUp): ffmpeg's vflip
+  /// flips them by moving pointers, so no one copies the frame to turn it over.
+  bool bottom_up = false;
   /// Frames buffered between the renderer and the writer thread. When full, push() blocks:
   /// memory stays bounded (queue_frames x width x height x 3 bytes) and a slow encoder slows
   /// the simulation rather than growing the queue.
@@ -64,11 +72,21 @@ class VideoEncoder {
   VideoEncoder(VideoEncoder&&) = delete;
   VideoEncoder& operator=(VideoEncoder&&) = delete;
 
-  /// Queues one frame of width x height RGB24 pixels, rows top-down (copied; the caller may
+  /// Queues one frame of width x height RGB24 pixels, rows top-down unless bottom_up (copied;
+  /// the caller may
   /// reuse its buffer at once). Blocks while the queue is full.
   /// @throws RenderError if the frame has the wrong size, or ffmpeg has failed.
   void push(const std::uint8_t* rgb, std::size_t size);
   void push(const Image& image);
+
+  /// push() without the copy: a free frame buffer (width x height x 3 bytes, rows in the
+  /// order of EncoderSettings::bottom_up) for the caller to fill, then submit() it. Blocks
+  /// while the queue is full. One buffer at a time.
+  /// @throws RenderError if ffmpeg has failed or a buffer is already acquired.
+  std::uint8_t* acquire();
+  /// Queues the acquired buffer as `copies` consecutive frames (a step spanning several frame
+  /// periods shows one picture for each), without copying it.
+  void submit(int copies = 1);
 
   /// Sends the queued frames, closes ffmpeg's input, waits for it to exit and renames the
   /// temporary file to the output path. Idempotent after success.
@@ -104,6 +122,8 @@ class VideoEncoder {
   std::vector<std::vector<std::uint8_t>> buffers_;
   std::vector<int> free_ring_;
   std::vector<int> ready_ring_;
+  std::vector<int> copies_;  // per buffer: how many frames it stands for
+  int acquired_ = -1;        // buffer handed out by acquire(), not yet submitted
   std::size_t free_head_ = 0, free_count_ = 0;
   std::size_t ready_head_ = 0, ready_count_ = 0;
   std::mutex mutex_;

@@ -38,7 +38,9 @@ struct VideoSettings {
 ///
 /// Rendering happens on the calling thread (llvmpipe already spreads one frame over all cores,
 /// so a separate render thread would not make frames faster); encoding runs on the encoder's
-/// writer thread, overlapping with the simulation.
+/// writer thread and in ffmpeg, overlapping with the simulation. Without a PNG export a frame is
+/// read by glReadPixels straight into a buffer of the encoder's bounded queue and reaches
+/// ffmpeg's pipe without another copy (see VideoEncoder::acquire).
 class VideoRecorder {
  public:
   /// @throws RenderError / std::invalid_argument as OffscreenRenderer, VideoEncoder,

@@ -1,13 +1,28 @@
 #include "aerobull/render/video_recorder.hpp"
 
+#include <cmath>
+#include <string>
 #include <utility>
 
 #include "aerobull/render/error.hpp"
 
 namespace aerobull::render {
 
+namespace {
+
+// frames per simulated second; checks the speed first, before FrameClock checks the rate
+double framesPerSimSecond(const VideoSettings& s) {
+  if (!std::isfinite(s.speed) || s.speed <= 0) {
+    throw RenderError("video recorder: speed must be finite and > 0, got " +
+                      std::to_string(s.speed));
+  }
+  return s.fps / s.speed;
+}
+
+}  // namespace
+
 VideoRecorder::VideoRecorder(const mjModel* m, VideoSettings settings)
-    : settings_(std::move(settings)), clock_(settings_.fps) {
+    : settings_(std::move(settings)), clock_(framesPerSimSecond(settings_)) {
   if (settings_.output_path.empty() && settings_.frames_dir.empty()) {
     throw RenderError("video recorder: neither a video file nor a frames directory was given");
   }

@@ -63,6 +63,7 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   std::string video;  ///< MP4 path, empty for none
   int width = 640, height = 480, fps = 30;
+  double speed = 1.0;  ///< sim seconds per video second (time-lapse above 1)
   std::string camera = "tracking";
   bool shadows = true;   ///< shadow maps (about -40 % frame rate)
   int multisamples = 4;  ///< MSAA samples, 0 = off (4 roughly halves the frame rate)
@@ -112,6 +113,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
         vs.output_path = args.video;
         vs.frames_dir = args.frames_dir;
         vs.fps = args.fps;
+        vs.speed = args.speed;
         vs.render.width = args.width;
         vs.render.height = args.height;
         vs.render.shadows = args.shadows;
@@ -246,8 +248,10 @@ CommandRunner registerRunCommand(CLI::App& app, const Paths& paths) {
   cmd->add_option("--video", run->video, "also write an H.264 MP4 of the run");
   cmd->add_option("--width", run->width, "video width [px]")->check(CLI::Range(16, 1920));
   cmd->add_option("--height", run->height, "video height [px]")->check(CLI::Range(16, 1080));
-  cmd->add_option("--fps", run->fps, "video frames per second of sim time")
-      ->check(CLI::Range(1, 120));
+  cmd->add_option("--fps", run->fps, "video frames per second")->check(CLI::Range(1, 120));
+  cmd->add_option("--speed", run->speed,
+                  "sim seconds per video second (8: an 8x time-lapse, fps/8 frames per sim s)")
+      ->check(CLI::Range(0.1, 100.0));
   cmd->add_option("--camera", run->camera, cameraOptionHelp());
   cmd->add_option("--frames", run->frames_dir, "also write every video frame as PNG here");
   cmd->add_flag("!--no-shadows", run->shadows, "video without shadows (faster)");

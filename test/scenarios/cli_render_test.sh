@@ -32,12 +32,21 @@ pngs=$(ls "$tmp/frames" | grep -c '\.png$')
 # filming never changes the run: the time series with and without a video (through the PNG
 # path above and through the encoder's zero-copy path) are byte-identical
 "$bin" run "$data/short_push.yaml" --out "$tmp/plain" --no-plots >"$tmp/o" 2>"$tmp/e"
+# (this one a 3x time-lapse: a third of the frames, played at the same fps)
 "$bin" run "$data/short_push.yaml" --out "$tmp/video" --no-plots --video "$tmp/video.mp4" \
-  --width $w --height $h --fps $fps >"$tmp/o" 2>"$tmp/e"
+  --width $w --height $h --fps $fps --speed 3 >"$tmp/o" 2>"$tmp/e"
 cmp -s "$tmp/plain/timeseries.csv" "$tmp/run/timeseries.csv" &&
   cmp -s "$tmp/plain/timeseries.csv" "$tmp/video/timeseries.csv" &&
   ok "timeseries.csv byte-identical with and without --video" ||
   bad "--video changed timeseries.csv"
+frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames \
+  -of csv=p=0 "$tmp/video.mp4")
+expected=$((duration_s * fps / 3))
+((frames >= expected - 1 && frames <= expected + 1)) && ok "--speed 3: $frames frames (duration x fps / 3)" \
+  || bad "--speed 3: $frames frames, expected $expected +-1"
+"$bin" run "$data/short_push.yaml" --out "$tmp/run3" --video "$tmp/x.mp4" --speed 0 >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc != 0 && ! -e $tmp/x.mp4 ]] && grep -q -- "--speed" "$tmp/e" && ok "--speed 0 refused, naming the option (exit $rc)" \
+  || { bad "--speed 0 exit $rc"; cat "$tmp/e"; }
 
 # a still at t = 3 s
 "$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/still.png" >"$tmp/o" 2>"$tmp/e"; rc=$?

@@ -21,8 +21,11 @@ namespace aerobull::render {
 struct VideoSettings {
   std::string output_path;  ///< MP4 to write; empty: no video
   std::string frames_dir;   ///< directory for frame_%06d.png; empty: no PNG export
-  double fps = 30.0;        ///< frames per second of simulation time [1/s]
-  RenderSettings render;    ///< size, camera, shadows, multisampling, arrows
+  double fps = 30.0;        ///< frames per second of the video [1/s]
+  /// Seconds of simulation per second of video: 1 plays in real time, 8 is an 8x time-lapse
+  /// (fps / speed frames per simulated second), 0.5 slow motion.
+  double speed = 1.0;
+  RenderSettings render;  ///< size, camera, shadows, multisampling, arrows
   /// ffmpeg program, preset, crf, queue length. Size, fps and output are taken from above.
   EncoderSettings encoder;
 };

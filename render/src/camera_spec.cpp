@@ -1,5 +1,6 @@
 #include "aerobull/render/camera_spec.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -70,7 +71,33 @@ std::string validCameraValues(const mjModel* m) {
 
 const char* cameraHelp() {
   return "tracking (follows the vehicle, wall in view; alias track) | side | overview | free | "
-         "free:X,Y,Z,DIST,AZ_DEG,EL_DEG | track:BODY[,DIST,AZ_DEG,EL_DEG] | a model camera name";
+         "free:X,Y,Z,DIST,AZ_DEG,EL_DEG | track:BODY[,DIST,AZ_DEG,EL_DEG] | a model camera name; "
+         "several, comma-separated (tracking,side), side by side";
+}
+
+std::vector<CameraSpec> parseCameraViews(std::string_view text) {
+  // a comma starts a new view unless a number follows it (a parameter of free: or track:)
+  std::vector<CameraSpec> views;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size()) {
+      if (text[i] != ',') {
+        continue;
+      }
+      const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+      if (std::isdigit(static_cast<unsigned char>(next)) != 0 || next == '-' || next == '+' ||
+          next == '.') {
+        continue;
+      }
+    }
+    const std::string_view view = text.substr(start, i - start);
+    if (view.empty() && !text.empty()) {
+      throw std::invalid_argument("camera '" + std::string(text) + "': an empty view in the list");
+    }
+    views.push_back(parseCameraSpec(view));
+    start = i + 1;
+  }
+  return views;
 }
 
 CameraSpec CameraSpec::defaultFree() { return CameraSpec{}; }

@@ -45,8 +45,12 @@ std::string sizeText(int width, int height) {
 // Fills the pixels mjr_render left at the far plane (depth 1, nothing drawn) with a vertical
 // gradient: a full-viewport quad at depth 1 passes GL_LEQUAL exactly there and nowhere else.
 // Fixed-function GL, as MuJoCo 2.2 itself uses; every state touched is restored.
-void drawSky(const std::array<float, 3>& top, const std::array<float, 3>& bottom) {
+void drawSky(const mjrRect& view, const std::array<float, 3>& top,
+             const std::array<float, 3>& bottom) {
   glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glViewport(view.left, view.bottom, view.width, view.height);
+  glScissor(view.left, view.bottom, view.width, view.height);
+  glEnable(GL_SCISSOR_TEST);
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
   glLoadIdentity();
@@ -81,6 +85,12 @@ void drawSky(const std::array<float, 3>& top, const std::array<float, 3>& bottom
 
 }  // namespace
 
+void RenderSettings::setViews(std::string_view camera_list) {
+  std::vector<CameraSpec> views = parseCameraViews(camera_list);
+  camera = views.front();
+  more_views.assign(views.begin() + 1, views.end());
+}
+
 bool OffscreenRenderer::ModelShape::operator==(const ModelShape& o) const {
   return ngeom == o.ngeom && nbody == o.nbody && nmesh == o.nmesh && ntex == o.ntex &&
          nmat == o.nmat && ncam == o.ncam && nu == o.nu;
@@ -105,13 +115,23 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderSettings& set
     throw RenderError("renderer: max_geoms must be > 0");
   }
   const int font_scale = chooseFontScale(settings_);
-  camera_ = resolveCamera(m, settings_.camera);
-  if (camera_.type == mjCAMERA_TRACKING) {
-    // MuJoCo's tracking camera low-pass filters its look-at point once per rendered frame, so
-    // its lag would depend on the frame rate; a free camera re-aimed at the body every frame
-    // follows it exactly and looks the same at any fps
-    tracked_body_ = camera_.trackbodyid;
-    camera_.type = mjCAMERA_FREE;
+  std::vector<CameraSpec> specs{settings_.camera};
+  specs.insert(specs.end(), settings_.more_views.begin(), settings_.more_views.end());
+  if (static_cast<int>(specs.size()) > settings_.width) {
+    throw RenderError("renderer: " + std::to_string(specs.size()) + " views do not fit in " +
+                      std::to_string(settings_.width) + " px");
+  }
+  for (const CameraSpec& spec : specs) {
+    View view;
+    view.camera = resolveCamera(m, spec);
+    if (view.camera.type == mjCAMERA_TRACKING) {
+      // MuJoCo's tracking camera low-pass filters its look-at point once per rendered frame,
+      // so its lag would depend on the frame rate; a free camera re-aimed at the body every
+      // frame follows it exactly and looks the same at any fps
+      view.tracked_body = view.camera.trackbodyid;
+      view.camera.type = mjCAMERA_FREE;
+    }
+    views_.push_back(view);
   }
   const int samples = settings_.multisamples > 1 ? settings_.multisamples : 0;
 
@@ -220,27 +240,34 @@ void OffscreenRenderer::renderBottomUp(const mjModel* m, const mjData* d, const 
   }
   gl_->makeCurrent();
 
-  // abstract scene from the current state, plus our decorations
-  if (tracked_body_ >= 0) {
-    mju_copy3(camera_.lookat, d->xpos + 3 * static_cast<std::ptrdiff_t>(tracked_body_));
-  }
-  // MuJoCo 2.2 declares mjv_updateScene's data non-const but only reads it (geoms, lights and
-  // cameras from the kinematics mj_forward/mj_step computed): renderers never change a run
-  mjv_updateScene(m, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  if (settings_.rotor_thrust) {
-    addThrustArrows(m, d, settings_.thrust, &scene_);
-  }
-  if (settings_.contact_forces) {
-    addContactForceArrows(m, d, settings_.contact, &scene_);
+  // each view: abstract scene from the current state plus our decorations, drawn into its
+  // column of the offscreen buffer
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  const int count = static_cast<int>(views_.size());
+  for (int i = 0; i < count; ++i) {
+    View& view = views_[static_cast<std::size_t>(i)];
+    if (view.tracked_body >= 0) {
+      mju_copy3(view.camera.lookat, d->xpos + 3 * static_cast<std::ptrdiff_t>(view.tracked_body));
+    }
+    // MuJoCo 2.2 declares mjv_updateScene's data non-const but only reads it (geoms, lights and
+    // cameras from the kinematics mj_forward/mj_step computed): renderers never change a run
+    mjv_updateScene(m, const_cast<mjData*>(d), &option_, nullptr, &view.camera, mjCAT_ALL, &scene_);
+    if (settings_.rotor_thrust) {
+      addThrustArrows(m, d, settings_.thrust, &scene_);
+    }
+    if (settings_.contact_forces) {
+      addContactForceArrows(m, d, settings_.contact, &scene_);
+    }
+    const int left = settings_.width * i / count;
+    const mjrRect column{left, 0, settings_.width * (i + 1) / count - left, settings_.height};
+    mjr_render(column, &scene_, &context_);
+    if (settings_.sky) {
+      drawSky(column, settings_.sky_top, settings_.sky_bottom);
+    }
   }
 
-  // draw into the offscreen buffer, text panel on top
+  // the text panel on top, over the whole frame
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_render(viewport, &scene_, &context_);
-  if (settings_.sky) {
-    drawSky(settings_.sky_top, settings_.sky_bottom);
-  }
   if (overlay != nullptr) {
     drawOverlay(*overlay, d->time, viewport, context_);
   }

@@ -25,8 +25,6 @@ namespace aerobull::render {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // How long finish() waits for ffmpeg to write the end of the file after its input closes. The
 // x264 lookahead holds at most a few dozen frames, encoded in well under a second here.
 constexpr std::chrono::seconds kFinishTimeout{120};

@@ -41,7 +41,7 @@ int renderCommand(const Paths& paths, const std::string& arg, double at_s, const
   render::RenderSettings settings;
   settings.width = width;
   settings.height = height;
-  settings.camera = render::parseCameraSpec(camera);
+  settings.setViews(camera);
   bool written = false;
   scenarios::RunOptions options;
   options.stop_after_s = at_s;

@@ -118,7 +118,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
         vs.render.height = args.height;
         vs.render.shadows = args.shadows;
         vs.render.multisamples = args.multisamples;
-        vs.render.camera = render::parseCameraSpec(args.camera);
+        vs.render.setViews(args.camera);
         video = std::make_unique<render::VideoRecorder>(plant.model(), vs);
       }
       video->onStep(plant.model(), plant.data(),

@@ -40,6 +40,24 @@ TEST(CameraSpec, ParsesEveryForm) {
   EXPECT_EQ(parseCameraSpec("camera:free").name, "free");  // a model camera called "free"
 }
 
+TEST(CameraSpec, AListGivesOneViewPerValue) {
+  const std::vector<CameraSpec> two = parseCameraViews("tracking,side");
+  ASSERT_EQ(two.size(), 2U);
+  EXPECT_EQ(two[0].name, "tracking");
+  EXPECT_EQ(two[1].name, "side");
+  // the commas of free: and track: parameters stay with their value
+  const std::vector<CameraSpec> mixed =
+      parseCameraViews("free:1,2,0.5,3,90,-20,track:base,2.5,120,-10");
+  ASSERT_EQ(mixed.size(), 2U);
+  EXPECT_EQ(mixed[0].mode, CameraSpec::Mode::kFree);
+  EXPECT_DOUBLE_EQ(mixed[0].elevation_deg, -20.0);
+  EXPECT_EQ(mixed[1].mode, CameraSpec::Mode::kTracking);
+  EXPECT_DOUBLE_EQ(mixed[1].distance_m, 2.5);
+  EXPECT_EQ(parseCameraViews("side").size(), 1U);
+  EXPECT_THROW(parseCameraViews("side,,tracking"), std::invalid_argument);
+  EXPECT_THROW(parseCameraViews("side,"), std::invalid_argument);
+}
+
 TEST(CameraSpec, RejectsMalformedValues) {
   for (const char* bad : {"free:1,2,3", "free:1,2,3,4,5,x", "free:1,2,3,4,5,nan",
                           "track:", "track:base,1,2", "camera:", "free:1,,3,4,5,6"}) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -152,6 +153,39 @@ TEST(OffscreenRenderer, FreeCameraLooksWhereAsked) {
   const auto [cx, cy] = test::differenceCentroid(with_body, without_body);
   EXPECT_NEAR(cx, 0.5 * kWidth, 0.05 * kWidth);
   EXPECT_NEAR(cy, 0.5 * kHeight, 0.1 * kHeight);
+}
+
+// two views side by side: each column is the picture its camera gives alone at that size
+TEST(OffscreenRenderer, SecondViewIsCompositedBesideTheFirst) {
+  auto sim = test::loadSim(test::kSliderSceneXml);
+  ASSERT_TRUE(sim);
+  RenderSettings pair = fastSettings();
+  pair.more_views = {CameraSpec::free({test::kSliderStartX_m, 0, 0.5}, 3.0, 90, -10)};
+  OffscreenRenderer composite(sim->m, pair);
+  const Image both = composite.render(sim->m, sim->d);
+  ASSERT_EQ(both.width, kWidth);
+
+  RenderSettings half = fastSettings();
+  half.width = kWidth / 2;
+  OffscreenRenderer left_alone(sim->m, half);
+  half.camera = pair.more_views[0];
+  OffscreenRenderer right_alone(sim->m, half);
+  const Image left = left_alone.render(sim->m, sim->d);
+  const Image right = right_alone.render(sim->m, sim->d);
+  Image both_left;
+  Image both_right;
+  both_left.resize(kWidth / 2, kHeight);
+  both_right.resize(kWidth / 2, kHeight);
+  for (int y = 0; y < kHeight; ++y) {
+    std::copy_n(both.pixel(0, y), 3 * kWidth / 2, both_left.rgb.begin() + 3 * (kWidth / 2) * y);
+    std::copy_n(both.pixel(kWidth / 2, y), 3 * kWidth / 2,
+                both_right.rgb.begin() + 3 * (kWidth / 2) * y);
+  }
+  // the same GL pipeline draws the same pixels: only rasterisation at the seam may differ
+  const std::int64_t seam_px = 2 * kHeight;
+  EXPECT_LE(test::differingPixels(both_left, left), seam_px);
+  EXPECT_LE(test::differingPixels(both_right, right), seam_px);
+  EXPECT_GT(test::differingPixels(left, right), seam_px) << "the two cameras see the same";
 }
 
 TEST(OffscreenRenderer, OverlayDrawsTextTopLeftOnly) {

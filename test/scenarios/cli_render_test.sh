@@ -54,6 +54,16 @@ magic=$(head -c 8 "$tmp/still.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')
 [[ $rc == 0 && $magic == 89504e470d0a1a0a ]] && ok "render --at writes a PNG" \
   || { bad "render --at exit $rc, magic '$magic'"; cat "$tmp/e"; }
 
+# two views side by side in one still; an unknown view is refused with the valid names
+"$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/two.png" --camera tracking,side \
+  --width $((2 * w)) --height $h >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 && -s $tmp/two.png ]] && ok "render --camera tracking,side writes a PNG" \
+  || { bad "render with two views exit $rc"; cat "$tmp/e"; }
+"$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/bad.png" --camera tracking,nosuch \
+  >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc != 0 && ! -e $tmp/bad.png ]] && grep -q "nosuch.*valid --camera values: .*tracking" "$tmp/e" &&
+  ok "unknown second view: refused with the valid names (exit $rc)" || { bad "unknown view exit $rc"; cat "$tmp/e"; }
+
 # errors: an unwritable video path, a time past the scenario's end; one line, no output
 "$bin" run "$data/short_push.yaml" --out "$tmp/run2" --no-plots --video /nonexistent/dir/x.mp4 \
   >"$tmp/o" 2>"$tmp/e"; rc=$?

@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace aerobull::render {
 
@@ -52,6 +53,12 @@ struct CameraSpec {
 ///                                        vehicle: tracking)
 /// @throws std::invalid_argument with a one-line message on a malformed value.
 CameraSpec parseCameraSpec(std::string_view text);
+
+/// Parses a comma-separated list of --camera values, one per view, left to right
+/// ("tracking,side"); a comma followed by a number belongs to a free:/track: value. One value
+/// gives one view.
+/// @throws std::invalid_argument as parseCameraSpec, or for an empty view.
+std::vector<CameraSpec> parseCameraViews(std::string_view text);
 
 /// One line listing the --camera vocabulary for --help texts (run and render share it).
 const char* cameraHelp();

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "aerobull/render/camera_spec.hpp"
@@ -23,6 +24,13 @@ struct RenderSettings {
   int width = 1280;   ///< image width [px]
   int height = 720;   ///< image height [px]
   CameraSpec camera;  ///< default: MuJoCo's free camera framing the model
+  /// Further views composited to the right of `camera` (e.g. the side camera beside the
+  /// tracking one): the frame is cut into 1 + more_views.size() equal columns, one camera each;
+  /// the text panel spans the whole frame.
+  std::vector<CameraSpec> more_views;
+  /// camera and more_views from a --camera value, one view or a list (parseCameraViews).
+  /// @throws std::invalid_argument on a malformed value.
+  void setViews(std::string_view camera_list);
   /// Offscreen multisamples (MSAA) for anti-aliased edges; 0 or 1 disables multisampling.
   int multisamples = 4;
   bool shadows = true;      ///< shadow maps from lights with castshadow (mjRND_SHADOW)
@@ -92,8 +100,8 @@ class OffscreenRenderer {
   /// Visual options (geom groups, visualisation flags) used for the next render. E.g.
   /// option().geomgroup[2] = 0 hides the geoms of group 2.
   mjvOption& option() { return option_; }
-  /// The camera used for the next render (changing it moves the view).
-  mjvCamera& camera() { return camera_; }
+  /// The camera of the first (or only) view used for the next render (changing it moves it).
+  mjvCamera& camera() { return views_.front().camera; }
   /// The abstract scene; its flags (mjtRndFlag) control shadows, reflections, wireframe, ...
   mjvScene& scene() { return scene_; }
   /// MuJoCo's GPU-side context, e.g. for extra mjr_* drawing in tests.
@@ -114,9 +122,12 @@ class OffscreenRenderer {
   ModelShape shape_{};
   mjvScene scene_{};
   mjvOption option_{};
-  mjvCamera camera_{};
+  struct View {
+    mjvCamera camera{};
+    int tracked_body = -1;  // body whose frame origin the free camera looks at; -1: none
+  };
+  std::vector<View> views_;  // left to right
   mjrContext context_{};
-  int tracked_body_ = -1;  // body whose frame origin the free camera looks at; -1: none
   bool context_made_ = false;
   bool scene_made_ = false;
   std::vector<std::uint8_t> bottom_up_;  // readPixels output before the row flip

@@ -29,11 +29,40 @@ expected=$((duration_s * fps))
 pngs=$(ls "$tmp/frames" | grep -c '\.png$')
 [[ $pngs == "$frames" ]] && ok "one PNG per video frame ($pngs)" || bad "$pngs PNGs for $frames frames"
 
+# filming never changes the run: the time series with and without a video (through the PNG
+# path above and through the encoder's zero-copy path) are byte-identical
+"$bin" run "$data/short_push.yaml" --out "$tmp/plain" --no-plots >"$tmp/o" 2>"$tmp/e"
+# (this one a 3x time-lapse: a third of the frames, played at the same fps)
+"$bin" run "$data/short_push.yaml" --out "$tmp/video" --no-plots --video "$tmp/video.mp4" \
+  --width $w --height $h --fps $fps --speed 3 >"$tmp/o" 2>"$tmp/e"
+cmp -s "$tmp/plain/timeseries.csv" "$tmp/run/timeseries.csv" &&
+  cmp -s "$tmp/plain/timeseries.csv" "$tmp/video/timeseries.csv" &&
+  ok "timeseries.csv byte-identical with and without --video" ||
+  bad "--video changed timeseries.csv"
+frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames \
+  -of csv=p=0 "$tmp/video.mp4")
+expected=$((duration_s * fps / 3))
+((frames >= expected - 1 && frames <= expected + 1)) && ok "--speed 3: $frames frames (duration x fps / 3)" \
+  || bad "--speed 3: $frames frames, expected $expected +-1"
+"$bin" run "$data/short_push.yaml" --out "$tmp/run3" --video "$tmp/x.mp4" --speed 0 >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc != 0 && ! -e $tmp/x.mp4 ]] && grep -q -- "--speed" "$tmp/e" && ok "--speed 0 refused, naming the option (exit $rc)" \
+  || { bad "--speed 0 exit $rc"; cat "$tmp/e"; }
+
 # a still at t = 3 s
 "$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/still.png" >"$tmp/o" 2>"$tmp/e"; rc=$?
 magic=$(head -c 8 "$tmp/still.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')
 [[ $rc == 0 && $magic == 89504e470d0a1a0a ]] && ok "render --at writes a PNG" \
   || { bad "render --at exit $rc, magic '$magic'"; cat "$tmp/e"; }
+
+# two views side by side in one still; an unknown view is refused with the valid names
+"$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/two.png" --camera tracking,side \
+  --width $((2 * w)) --height $h >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 && -s $tmp/two.png ]] && ok "render --camera tracking,side writes a PNG" \
+  || { bad "render with two views exit $rc"; cat "$tmp/e"; }
+"$bin" render "$data/short_push.yaml" --at 3 --png "$tmp/bad.png" --camera tracking,nosuch \
+  >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc != 0 && ! -e $tmp/bad.png ]] && grep -q "nosuch.*valid --camera values: .*tracking" "$tmp/e" &&
+  ok "unknown second view: refused with the valid names (exit $rc)" || { bad "unknown view exit $rc"; cat "$tmp/e"; }
 
 # errors: an unwritable video path, a time past the scenario's end; one line, no output
 "$bin" run "$data/short_push.yaml" --out "$tmp/run2" --no-plots --video /nonexistent/dir/x.mp4 \

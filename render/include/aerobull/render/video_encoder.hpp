@@ -7,11 +7,13 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/render/image.hpp"
 
 namespace aerobull::render {
@@ -22,11 +24,19 @@ struct EncoderSettings {
   int width = 1280;         ///< [px], even (yuv420p halves the chroma resolution)
   int height = 720;         ///< [px], even
   double fps = 30.0;        ///< frames per second of playback [1/s]
-  /// Program to run, looked up on PATH like a shell would (posix_spawnp), but never through a
-  /// shell: arguments go in an argument vector.
+  /// Program to run, looked up on PATH like a shell would, but never through a shell
+  /// (process::ChildProcess): arguments go in an argument vector.
   std::string ffmpeg_program = "ffmpeg";
   std::string preset = "veryfast";  ///< x264 preset: veryfast encodes ~340 fps at 640x480 here
   int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51 worst
+  /// x264 threads. One: the renderer (llvmpipe) already keeps every core busy, and x264's frame
+  /// threads cost a third more CPU for the same file at 640x480 (5.3 -> 3.5 ms per frame here),
+  /// while one thread still encodes faster than the renderer draws (~140 fps at 640x480, ~70 at
+  /// 1280x720 on this 2-core machine). 0: x264 chooses.
+  int threads = 1;
+  /// Rows arrive bottom-up (OpenGL's order, OffscreenRenderer::renderBottomUp): ffmpeg's vflip
+  /// flips them by moving pointers, so no one copies the frame to turn it over.
+  bool bottom_up = false;
   /// Frames buffered between the renderer and the writer thread. When full, push() blocks:
   /// memory stays bounded (queue_frames x width x height x 3 bytes) and a slow encoder slows
   /// the simulation rather than growing the queue.
@@ -62,11 +72,21 @@ class VideoEncoder {
   VideoEncoder(VideoEncoder&&) = delete;
   VideoEncoder& operator=(VideoEncoder&&) = delete;
 
-  /// Queues one frame of width x height RGB24 pixels, rows top-down (copied; the caller may
+  /// Queues one frame of width x height RGB24 pixels, rows top-down unless bottom_up (copied;
+  /// the caller may
   /// reuse its buffer at once). Blocks while the queue is full.
   /// @throws RenderError if the frame has the wrong size, or ffmpeg has failed.
   void push(const std::uint8_t* rgb, std::size_t size);
   void push(const Image& image);
+
+  /// push() without the copy: a free frame buffer (width x height x 3 bytes, rows in the
+  /// order of EncoderSettings::bottom_up) for the caller to fill, then submit() it. Blocks
+  /// while the queue is full. One buffer at a time.
+  /// @throws RenderError if ffmpeg has failed or a buffer is already acquired.
+  std::uint8_t* acquire();
+  /// Queues the acquired buffer as `copies` consecutive frames (a step spanning several frame
+  /// periods shows one picture for each), without copying it.
+  void submit(int copies = 1);
 
   /// Sends the queued frames, closes ffmpeg's input, waits for it to exit and renames the
   /// temporary file to the output path. Idempotent after success.
@@ -74,7 +94,7 @@ class VideoEncoder {
   void finish();
 
   /// Process id of ffmpeg (for diagnostics and for tests that kill it).
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_ ? child_->pid() : -1; }
   /// Frames accepted by push().
   std::int64_t framesPushed() const { return frames_pushed_; }
   const EncoderSettings& settings() const { return settings_; }
@@ -94,16 +114,16 @@ class VideoEncoder {
   std::size_t frame_bytes_ = 0;
   std::string temp_path_;
   std::vector<std::string> arguments_;
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int child_status_ = 0;
-  int pipe_fd_ = -1;  // write end of ffmpeg's stdin
-  int log_fd_ = -1;   // ffmpeg's stdout + stderr (an unlinked temporary file)
+  std::unique_ptr<process::ChildProcess> child_;  // ffmpeg
+  int pipe_fd_ = -1;                              // write end of ffmpeg's stdin (owned by child_)
+  int log_fd_ = -1;  // ffmpeg's stdout + stderr (an unlinked temporary file)
 
   // bounded queue: a fixed pool of frame buffers cycling between free and ready rings
   std::vector<std::vector<std::uint8_t>> buffers_;
   std::vector<int> free_ring_;
   std::vector<int> ready_ring_;
+  std::vector<int> copies_;  // per buffer: how many frames it stands for
+  int acquired_ = -1;        // buffer handed out by acquire(), not yet submitted
   std::size_t free_head_ = 0, free_count_ = 0;
   std::size_t ready_head_ = 0, ready_count_ = 0;
   std::mutex mutex_;

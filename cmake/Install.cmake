@@ -4,7 +4,7 @@
 install(TARGETS aerobull RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION share/aerobull/models
         FILES_MATCHING PATTERN "*.xml" PATTERN "*.urdf" PATTERN "*.ply" PATTERN "*.obj"
-        PATTERN "*.stl" PATTERN "*.md" PATTERN "tools" EXCLUDE)
+        PATTERN "*.stl" PATTERN "*.md" PATTERN "plant.yaml" PATTERN "tools" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION share/aerobull/scenarios
         FILES_MATCHING PATTERN "*.yaml" PATTERN "*.json" PATTERN "*.md" PATTERN "*.csv"
         PATTERN "app" EXCLUDE PATTERN "src" EXCLUDE PATTERN "include" EXCLUDE)

@@ -5,6 +5,10 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
+# the shipped (calibrated) plant every scenario starts from
+if(NOT EXISTS ${PREFIX}/share/aerobull/models/plant.yaml)
+  message(FATAL_ERROR "the shipped plant share/aerobull/models/plant.yaml was not installed")
+endif()
 execute_process(COMMAND ${PREFIX}/bin/aerobull run case2 --out ${PREFIX}/out/case2 --no-plots
                 WORKING_DIRECTORY ${PREFIX} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)

@@ -47,7 +47,7 @@ OscillationFigures oscillationOf(const std::vector<double>& x, double dt_s, doub
 
 /// Figures of the samples of phase `index` with time >= start_s (all of them for -inf).
 WindowFigures windowFigures(const std::vector<Sample>& samples, int index, double start_s,
-                            double force_noise_std_N) {
+                            const StabilityRule& rule) {
   WindowFigures w;
   std::vector<double> force, back, front, pitch, yaw;
   std::array<double, 3> err_max{0.0, 0.0, 0.0};
@@ -65,7 +65,9 @@ WindowFigures windowFigures(const std::vector<Sample>& samples, int index, doubl
     back.push_back(b);
     front.push_back(f);
     pitch.push_back(s.attitude_deg[1]);
-    yaw.push_back(s.attitude_deg[2]);
+    // unwrapped: a yaw held near +-180 deg must not read as a 360 deg oscillation
+    yaw.push_back(yaw.empty() ? s.attitude_deg[2]
+                              : yaw.back() + std::remainder(s.attitude_deg[2] - yaw.back(), 360.0));
     for (std::size_t a = 0; a < 3; ++a) {
       const double e = std::abs(std::remainder(s.attitude_deg[a] - s.attitude_ref_deg[a], 360.0));
       err_max[a] = std::max(err_max[a], e);
@@ -92,9 +94,9 @@ WindowFigures windowFigures(const std::vector<Sample>& samples, int index, doubl
   w.attitude_error_max_axis_deg = err_max;
   const double dt_s = force.size() > 1 ? (t_last - t_first) / (force.size() - 1.0) : 0.0;
   // peaks under 3 x the noise std are noise, not an envelope (analysis::OscillationOptions)
-  w.force = oscillationOf(force, dt_s, 3.0 * force_noise_std_N);
-  w.pitch = oscillationOf(pitch, dt_s, 0.0);
-  w.yaw = oscillationOf(yaw, dt_s, 0.0);
+  w.force = oscillationOf(force, dt_s, 3.0 * rule.force_noise_std_N);
+  w.pitch = oscillationOf(pitch, dt_s, 3.0 * rule.attitude_noise_std_deg);
+  w.yaw = oscillationOf(yaw, dt_s, 3.0 * rule.attitude_noise_std_deg);
   return w;
 }
 
@@ -159,13 +161,13 @@ PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
   m.stable = m.verdict.empty();
   if (m.stable) m.verdict = "stable";
 
-  m.settled = windowFigures(samples, index, window_start, rule.force_noise_std_N);
-  m.whole_phase = windowFigures(samples, index, -std::numeric_limits<double>::infinity(),
-                                rule.force_noise_std_N);
+  m.settled = windowFigures(samples, index, window_start, rule);
+  m.whole_phase = windowFigures(samples, index, -std::numeric_limits<double>::infinity(), rule);
 
-  // the four-valued verdict (analysis/verdict.hpp) on the settled window's force
+  // the four-valued verdict (analysis/verdict.hpp) on the settled window's force, pitch, yaw
   if (failure != Failure::kNone || !completed || m.samples == 0 ||
-      !std::isfinite(m.settled.force.amplitude) || !std::isfinite(m.attitude_error_max_deg)) {
+      !std::isfinite(m.settled.force.amplitude) || !std::isfinite(m.settled.pitch.amplitude) ||
+      !std::isfinite(m.settled.yaw.amplitude) || !std::isfinite(m.attitude_error_max_deg)) {
     m.oscillation_verdict = analysis::verdictName(analysis::Verdict::kFailed);
     m.oscillation_verdict_reason = failure != Failure::kNone ? failureName(failure)
                                    : !completed              ? "not reached"
@@ -173,13 +175,16 @@ PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
                                                              : "non-finite signal";
   } else {
     analysis::VerdictRule verdict_rule;
-    verdict_rule.noise_std = rule.force_noise_std_N;
     verdict_rule.attitude_error_max_deg = rule.attitude_error_max_deg;
-    analysis::VerdictInputs in;
-    in.amplitude = m.settled.force.amplitude;
-    in.envelope_growth_per_s = m.settled.force.envelope_growth_per_s;
-    in.attitude_error_max_deg = m.attitude_error_max_deg;
-    const analysis::VerdictResult v = analysis::classify(in, verdict_rule);
+    const auto signal = [](const char* name, double noise_std, const OscillationFigures& o) {
+      return analysis::SignalFigures{name, noise_std, o.amplitude, o.envelope_growth_per_s};
+    };
+    const analysis::VerdictResult v =
+        analysis::classifyPhase(false, m.attitude_error_max_deg,
+                                {signal("force", rule.force_noise_std_N, m.settled.force),
+                                 signal("pitch", rule.attitude_noise_std_deg, m.settled.pitch),
+                                 signal("yaw", rule.attitude_noise_std_deg, m.settled.yaw)},
+                                verdict_rule);
     m.oscillation_verdict = analysis::verdictName(v.verdict);
     m.oscillation_verdict_reason = v.reason;
   }

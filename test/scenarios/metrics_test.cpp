@@ -119,6 +119,37 @@ TEST(PhaseOscillation, FlatNoisyForceIsStable) {
   EXPECT_EQ(m.settled.samples, m.samples);
 }
 
+TEST(PhaseOscillation, PitchAndYawOscillationsEnterTheVerdictAgainstTheAttitudeNoise) {
+  // flat force; the attitude threshold is 6 x 0.1 deg (kAttitudeNoiseStdShippedModelDeg)
+  const double threshold_deg = 6 * kAttitudeNoiseStdShippedModelDeg;
+  const auto with = [](std::size_t axis, double amplitude_deg, double growth_per_s) {
+    auto v = phaseSamples([](double) { return 13.0; }, true);
+    for (Sample& s : v) {
+      s.attitude_deg[axis] = amplitude_deg * std::exp(growth_per_s * (s.time_s - kSettle)) *
+                             std::sin(2 * kPi * 0.8 * s.time_s);
+    }
+    return metricsOf(v);
+  };
+  const PhaseMetrics pitch = with(1, 1.0, 0.0);  // sustained 1 deg at 0.8 Hz
+  EXPECT_NEAR(pitch.settled.pitch.freq_Hz, 0.8, kFreqTolHz);
+  EXPECT_EQ(pitch.oscillation_verdict, "oscillating") << pitch.oscillation_verdict_reason;
+  EXPECT_EQ(pitch.oscillation_verdict_reason.rfind("pitch: ", 0), 0u)
+      << pitch.oscillation_verdict_reason;
+  const PhaseMetrics yaw = with(2, 1.0, 0.3);  // growing at 0.3 /s
+  EXPECT_NEAR(yaw.settled.yaw.envelope_growth_per_s, 0.3, kGrowthTolPerS);
+  EXPECT_EQ(yaw.oscillation_verdict, "unstable") << yaw.oscillation_verdict_reason;
+  EXPECT_EQ(yaw.oscillation_verdict_reason.rfind("yaw: ", 0), 0u) << yaw.oscillation_verdict_reason;
+  // at 0.8 of the threshold, sustained: noise-level attitude motion, stable
+  const PhaseMetrics small = with(1, 0.8 * threshold_deg, 0.0);
+  EXPECT_EQ(small.oscillation_verdict, "stable") << small.oscillation_verdict_reason;
+  // yaw held across +-180 deg is unwrapped, not a 360 deg swing
+  auto v = phaseSamples([](double) { return 13.0; }, false);
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].attitude_deg[2] = k % 2 ? 179.95 : -179.95;
+  const PhaseMetrics wrapped = metricsOf(v);
+  EXPECT_LT(wrapped.settled.yaw.amplitude, threshold_deg);
+  EXPECT_EQ(wrapped.oscillation_verdict, "stable") << wrapped.oscillation_verdict_reason;
+}
+
 TEST(PhaseOscillation, FailureAndUnreachedPhaseAreFailed) {
   const auto v = phaseSamples([](double) { return 13.0; }, true);
   EXPECT_EQ(metricsOf(v, Failure::kCrash).oscillation_verdict, "failed");

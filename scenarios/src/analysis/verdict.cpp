@@ -54,4 +54,23 @@ VerdictResult classify(const VerdictInputs& in, const VerdictRule& rule) {
   return r;
 }
 
+VerdictResult classifyPhase(bool failed, double attitude_error_max_deg,
+                            const std::vector<SignalFigures>& signals, const VerdictRule& rule) {
+  if (signals.empty()) throw std::invalid_argument("classifyPhase: no signal to judge");
+  // the failure and the attitude error belong to the phase, not to one signal
+  VerdictResult phase = classify({failed, 0.0, 0.0, attitude_error_max_deg}, rule);
+  if (phase.verdict != Verdict::kStable) return phase;
+  for (const SignalFigures& s : signals) {
+    VerdictRule own = rule;
+    own.noise_std = s.noise_std;
+    const VerdictResult r = classify({false, s.amplitude, s.envelope_growth_per_s, 0.0}, own);
+    // Verdict's order is its severity
+    if (static_cast<int>(r.verdict) > static_cast<int>(phase.verdict)) {
+      phase.verdict = r.verdict;
+      phase.reason = s.name + ": " + r.reason;
+    }
+  }
+  return phase;
+}
+
 }  // namespace aerobull::scenarios::analysis

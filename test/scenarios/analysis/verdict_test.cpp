@@ -68,6 +68,30 @@ TEST(AnalysisVerdict, MeasuredSignalsGetTheirVerdict) {
   EXPECT_EQ(verdictOf(sinusoid(1500, 13.0, 1.0, 2.0, -0.5, 0.05, 2)), Verdict::kStable);
 }
 
+TEST(AnalysisVerdict, PhaseVerdictIsTheMostSevereSignalsEachAgainstItsOwnNoise) {
+  // force noise 0.05 N (threshold 0.3 N), attitude noise 0.1 deg (threshold 0.6 deg)
+  const auto phase = [](double force_amp, double pitch_amp, double pitch_growth, double yaw_amp,
+                        double yaw_growth) {
+    return classifyPhase(false, 0.0,
+                         {{"force", 0.05, force_amp, 0.0},
+                          {"pitch", 0.1, pitch_amp, pitch_growth},
+                          {"yaw", 0.1, yaw_amp, yaw_growth}});
+  };
+  EXPECT_EQ(phase(0.2, 0.5, 0.0, 0.5, 0.0).verdict, Verdict::kStable);  // 0.5 deg: noise level
+  const VerdictResult pitch = phase(0.2, 0.8, 0.0, 0.5, 0.0);
+  EXPECT_EQ(pitch.verdict, Verdict::kOscillating);
+  EXPECT_EQ(pitch.reason.rfind("pitch: amplitude 0.8 > 0.6", 0), 0u) << pitch.reason;
+  const VerdictResult yaw = phase(0.5, 0.8, 0.0, 0.8, 0.2);  // yaw grows: outranks the others
+  EXPECT_EQ(yaw.verdict, Verdict::kUnstable);
+  EXPECT_EQ(yaw.reason.rfind("yaw: envelope growth", 0), 0u) << yaw.reason;
+  const VerdictResult tie = phase(0.5, 0.8, 0.0, 0.5, 0.0);  // a tie names the first signal
+  EXPECT_EQ(tie.reason.rfind("force: ", 0), 0u) << tie.reason;
+  // the failure and the attitude error are the phase's, not a signal's
+  EXPECT_EQ(classifyPhase(true, 0.0, {{"force", 0.05, 0.0, kNaN}}).reason, "failure");
+  EXPECT_EQ(classifyPhase(false, 12.0, {{"force", 0.05, 0.0, kNaN}}).verdict, Verdict::kUnstable);
+  EXPECT_THROW(classifyPhase(false, 0.0, {}), std::invalid_argument);
+}
+
 TEST(AnalysisVerdict, RejectsNaNFiguresAndBadThresholds) {
   EXPECT_THROW(classify({false, kNaN, 0.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(classify({false, 0.0, 0.0, kNaN}), std::invalid_argument);

@@ -10,6 +10,11 @@ namespace aerobull::scenarios {
 /// measured over the steady push phases of the shipped model (README results table, +- 0.05 N).
 /// The four-valued verdict's noise threshold is 6 x this (analysis/verdict.hpp).
 inline constexpr double kForceNoiseStdShippedModelN = 0.05;
+/// Attitude noise of the shipped estimator per axis [deg] (sim::EstimatorParams::
+/// attitude_noise_rad = 0.0017 rad): the pitch and yaw the controller flies are the estimate's,
+/// so an attitude motion of this size is one it cannot see. The verdict's pitch and yaw noise
+/// threshold is 6 x this, 0.6 deg; the shipped runs' pitch and yaw amplitudes are 0.02-0.23 deg.
+inline constexpr double kAttitudeNoiseStdShippedModelDeg = 0.1;
 
 /// Thresholds of the stability verdict.
 struct StabilityRule {
@@ -22,6 +27,8 @@ struct StabilityRule {
   double force_std_max_rel = 0.15;
   /// Sensor noise std of the force for the oscillation verdict (analysis::VerdictRule).
   double force_noise_std_N = kForceNoiseStdShippedModelN;
+  /// Sensor noise std of the measured pitch and yaw for the oscillation verdict.
+  double attitude_noise_std_deg = kAttitudeNoiseStdShippedModelDeg;
 };
 
 /// Metrics of phase `index` over samples with time >= phase start + settle_s.

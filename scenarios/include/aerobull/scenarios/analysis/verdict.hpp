@@ -10,15 +10,20 @@
 // grows faster than 0.1 /s (doubling in under 7 s). Otherwise it is *oscillating* when the
 // amplitude is above the noise threshold and the envelope is not decaying (growth rate
 // > -0.05 /s, i.e. a time constant longer than 20 s, longer than a phase's settled window).
-// Otherwise it is *stable*. The noise threshold is 6 x the sensor noise std (0.05 N for the
-// contact force): the half peak-to-peak of Gaussian noise is below its largest |sample|, about
-// sqrt(2 ln N) = 4 std over N = 2500 samples, and beyond 6 std with probability 2e-9 per
-// sample. An amplitude above the threshold without a measurable envelope (no dominant
-// frequency, or fewer than 3 peaks) is a transient, not an oscillation, and does not by
-// itself change the verdict.
+// Otherwise it is *stable*. The noise threshold is 6 x the signal's sensor noise std (0.05 N
+// for the contact force, 0.1 deg for pitch and yaw: scenarios/metrics.hpp): the half peak-to-peak
+// of Gaussian noise is below its largest |sample|, about sqrt(2 ln N) = 4 std over N = 2500
+// samples, and beyond 6 std with probability 2e-9 per sample. An amplitude above the threshold
+// without a measurable envelope (no dominant frequency, or fewer than 3 peaks) is a transient, not
+// an oscillation, and does not by itself change the verdict.
+//
+// A phase is judged on several signals (the contact force, the measured pitch and yaw), each
+// against its own noise threshold: classifyPhase() applies the rule to each and the most severe
+// verdict wins (failed > unstable > oscillating > stable; on a tie the first signal named).
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace aerobull::scenarios::analysis {
 
@@ -54,6 +59,22 @@ struct VerdictResult {
   Verdict verdict = Verdict::kStable;
   std::string reason;  ///< the rule that decided, with the numbers ("stable" when none broke)
 };
+
+/// One signal's oscillation figures and the sensor noise its amplitude is judged against.
+struct SignalFigures {
+  std::string name;                    ///< "force", "pitch", ... (prefixes the reason)
+  double noise_std = 0.0;              ///< sensor noise std in the signal's unit (> 0)
+  double amplitude = 0.0;              ///< half peak-to-peak, detrended [signal unit]
+  double envelope_growth_per_s = 0.0;  ///< [1/s], NaN when not measured
+};
+
+/// The phase's verdict from several signals: classify() on each (with its noise_std in place of
+/// rule.noise_std), the attitude error and the failure judged once; the most severe verdict
+/// wins, its reason prefixed with the signal's name ("pitch: amplitude 0.8 > 0.6, ...").
+/// Throws as classify() does, and when `signals` is empty.
+VerdictResult classifyPhase(bool failed, double attitude_error_max_deg,
+                            const std::vector<SignalFigures>& signals,
+                            const VerdictRule& rule = {});
 
 /// Applies the rule (failed, then unstable, then oscillating, then stable).
 /// Throws std::invalid_argument when a rule threshold is negative or NaN, or amplitude or the

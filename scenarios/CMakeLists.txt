@@ -21,7 +21,7 @@ add_library(aerobull::scenario_core ALIAS aerobull_scenario_core)
 target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       aerobull_analysis  # the per-phase statistics, oscillation, verdict
-                      nlohmann_json::nlohmann_json  # oscillation_json.hpp
+                      nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp aerobull_warnings)
 
 if(TARGET aerobull_sim)

@@ -5,6 +5,7 @@ add_library(aerobull_sweep
   src/sweep/grid.cpp
   src/sweep/sweep_result.cpp
   src/sweep/executor.cpp
+  src/sweep/point_stability.cpp
   src/sweep/sweep_progress.cpp
   src/sweep/sweep_outputs.cpp
   src/sweep/sweep_plots.cpp
@@ -14,7 +15,7 @@ add_library(aerobull::sweep ALIAS aerobull_sweep)
 target_include_directories(aerobull_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(aerobull_sweep PUBLIC aerobull::runner
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE aerobull_stability  # the optional modes per point yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
                       aerobull_warnings)
 
 # the command line of the subsystem: registerSweepCommands (app/sweep_command.cpp) and the

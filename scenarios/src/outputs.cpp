@@ -10,7 +10,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "aerobull/scenarios/oscillation_json.hpp"
 #include "phase_metrics_json.hpp"
 
 namespace aerobull::scenarios {
@@ -95,11 +94,7 @@ std::string summaryJson(const Scenario& scenario, const RunRecord& record,
   j["stable"] = !record.anyUnstable();
   nlohmann::ordered_json phases = nlohmann::ordered_json::array();
   for (const PhaseMetrics& p : record.phases) {
-    // summary.json also carries the oscillation figures; sweep records keep the set they read
-    // back, so a merged sweep equals a one-go run
-    nlohmann::ordered_json phase = phaseMetricsJson(p, PhaseJsonPrecision::kMicro);
-    writeOscillationFields(phase, p);
-    phases.push_back(phase);
+    phases.push_back(phaseMetricsJson(p, PhaseJsonPrecision::kMicro));
   }
   j["phases"] = phases;
   return j.dump(2) + "\n";

@@ -1,5 +1,7 @@
 #include "phase_metrics_json.hpp"
 
+#include "oscillation_json.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -37,6 +39,7 @@ ordered_json phaseMetricsJson(const PhaseMetrics& p, PhaseJsonPrecision precisio
                     {"stable", p.stable},
                     {"verdict", p.verdict}};
   if (precision == PhaseJsonPrecision::kFull) r["push"] = p.push;
+  writeOscillationFields(r, p, precision == PhaseJsonPrecision::kMicro);
   return r;
 }
 
@@ -70,6 +73,7 @@ PhaseMetrics phaseMetricsFromJson(const ordered_json& j) {
   p.completed = j.at("completed");
   p.stable = j.at("stable");
   p.verdict = j.at("verdict");
+  readOscillationFields(j, p);
   return p;
 }
 

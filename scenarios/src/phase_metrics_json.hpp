@@ -25,7 +25,9 @@ enum class PhaseJsonPrecision {
 
 /// name, delta_p_m, l_m, force_mean_N, force_std_N, force_max_N, omega_ratio_max_back,
 /// omega_ratio_max_front, attitude_error_max_deg, contact_fraction, samples, completed, failure,
-/// stable, verdict; kFull adds push (what phaseMetricsFromJson() needs besides).
+/// stable, verdict; kFull adds push (what phaseMetricsFromJson() needs besides); then the
+/// oscillation fields (oscillation_json.hpp): the settled window's percentiles and oscillation
+/// figures, oscillation_verdict(_reason), whole_phase.
 nlohmann::ordered_json phaseMetricsJson(const PhaseMetrics& p, PhaseJsonPrecision precision);
 
 /// The inverse of phaseMetricsJson(..., kFull). Throws nlohmann::json exceptions on a missing

@@ -12,6 +12,7 @@
 
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/runner.hpp"
+#include "aerobull/scenarios/sweep/point_stability.hpp"
 #include "aerobull/sim/model_loader.hpp"
 
 namespace aerobull::scenarios::sweep {
@@ -85,6 +86,10 @@ std::vector<PointResult> runPoints(const Grid& grid, const CompiledScene& scene,
       try {
         // each slot is written by exactly one worker: no lock needed for results[k]
         results[k] = resultOf(point, runScenario(scenario));
+        if (grid.stability) {
+          results[k].modes =
+              leastDampedModes(scenario, *grid.stability, results[k].stability_detail);
+        }
       } catch (const std::exception& e) {
         const std::lock_guard<std::mutex> guard(lock);
         if (first_error.empty()) first_error = describePoint(point) + ": " + e.what();

@@ -310,8 +310,9 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   // throws instead of naming the line
   YAML::Node root = parseYamlDocument(yaml_text, name);
   if (!root.IsMap()) throw ScenarioError({name + ":1: (file): expected a mapping of keys"});
-  const std::vector<std::string> top = {"name",          "description",    "base",       "seed",
-                                        "measure_phase", "delta_p_phases", "parameters", "points"};
+  const std::vector<std::string> top = {"name",       "description",   "base",
+                                        "seed",       "measure_phase", "delta_p_phases",
+                                        "parameters", "points",        "stability"};
   r.checkKeys(root, "", top);
   Grid grid;
   grid.source_path = name;
@@ -362,6 +363,25 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
     measure = phaseIndex(root["measure_phase"], "measure_phase").value_or(measure);
   }
   grid.measure_phase = phase_names[measure];
+  if (const YAML::Node st = root["stability"]; st.IsDefined()) {
+    const std::string allowed_modes = "1 .. " + std::to_string(kMaxStabilityModes);
+    StabilityRequest req{grid.measure_phase, 1};
+    if (!st.IsMap()) {
+      r.error(st, "stability", "expected a mapping", "{phase: NAME, modes: N}");
+    } else {
+      r.checkKeys(st, "stability", {"phase", "modes"});
+      if (st["phase"].IsDefined()) {
+        if (const auto k = phaseIndex(st["phase"], "stability.phase")) req.phase = phase_names[*k];
+      }
+      if (const YAML::Node m = st["modes"]; m.IsDefined()) {
+        if (!m.IsScalar() || !YAML::convert<int>::decode(m, req.modes) || req.modes < 1 ||
+            req.modes > kMaxStabilityModes) {
+          r.error(m, "stability.modes", "not a whole number in range", allowed_modes);
+        }
+      }
+    }
+    grid.stability = req;
+  }
   Context ctx{base_scenario, {}};
   if (const YAML::Node dp = root["delta_p_phases"]; dp.IsDefined()) {
     if (!dp.IsSequence() || dp.size() == 0) {

@@ -12,6 +12,7 @@
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/sweep/sweep_plots.hpp"
+#include "modes_json.hpp"
 
 namespace aerobull::scenarios::sweep {
 namespace {
@@ -57,7 +58,9 @@ std::vector<MapCell> mapCells(const SweepResults& results) {
   std::map<std::pair<double, double>, MapCell> cells;
   std::map<std::pair<double, double>, int> measured_points;
   for (const PointResult& p : results.points) {
-    MapCell& c = cells[{p.delta_p_m, p.l_m}];
+    auto [it, fresh] = cells.try_emplace({p.delta_p_m, p.l_m});
+    MapCell& c = it->second;
+    if (fresh) c.damping_ratio = c.frequency_Hz = c.growth_rate_per_s = kNan;
     c.delta_p_m = p.delta_p_m;
     c.l_m = p.l_m;
     ++c.points;
@@ -66,6 +69,16 @@ std::vector<MapCell> mapCells(const SweepResults& results) {
       c.force_mean_N += m->force_mean_N;
       c.omega_ratio_max_back = std::max(c.omega_ratio_max_back, m->omega_ratio_max_back);
       ++measured_points[{p.delta_p_m, p.l_m}];
+    }
+  }
+  // the least-damped mode of the cell (first point on ties: the grid's order)
+  for (const PointResult& p : results.points) {
+    MapCell& c = cells[{p.delta_p_m, p.l_m}];
+    if (!p.modes.empty() && !(p.modes.front().damping_ratio >= c.damping_ratio)) {
+      c.damping_ratio = p.modes.front().damping_ratio;
+      c.frequency_Hz = p.modes.front().frequency_Hz;
+      c.growth_rate_per_s = p.modes.front().growth_rate_per_s;
+      c.dominant = p.modes.front().dominant;
     }
   }
   std::vector<MapCell> out;
@@ -104,7 +117,14 @@ std::string sweepCsv(const SweepResults& results) {
                                    "attitude_error_max_deg",
                                    "contact_fraction",
                                    "stable",
-                                   "verdict"};
+                                   "verdict",
+                                   "force_p99_N",
+                                   "force_oscillation_freq_Hz",
+                                   "force_oscillation_amplitude_N",
+                                   "force_envelope_growth_per_s",
+                                   "pitch_oscillation_amplitude_deg",
+                                   "yaw_oscillation_amplitude_deg",
+                                   "oscillation_verdict"};
   const SweepHeader& h = results.header;
   std::string out = "point,seed,delta_p_m,l_m";
   for (const std::string& c : h.columns) {
@@ -113,6 +133,11 @@ std::string sweepCsv(const SweepResults& results) {
   out += ",stable,failure";
   for (const std::string& phase : h.phases) {
     for (const char* m : kMetrics) out += "," + csvText(phase + "." + m);
+  }
+  for (int k = 1; k <= h.stability_modes; ++k) {
+    for (const char* m : {"frequency_Hz", "damping_ratio", "growth_rate_per_s", "dominant"}) {
+      out += ",mode" + std::to_string(k) + "." + m;
+    }
   }
   out += "\n";
   for (const PointResult& p : results.points) {
@@ -137,8 +162,42 @@ std::string sweepCsv(const SweepResults& results) {
       }
       out += m.stable ? ",1," : ",0,";
       out += csvText(m.verdict);
+      // the settled window's oscillation figures (NaN when not measured)
+      for (double v : {m.settled.force_p99_N, m.settled.force.freq_Hz, m.settled.force.amplitude,
+                       m.settled.force.envelope_growth_per_s, m.settled.pitch.amplitude,
+                       m.settled.yaw.amplitude}) {
+        out += ",";
+        number(out, v);
+      }
+      out += "," + csvText(m.oscillation_verdict);
+    }
+    // a point not linearized (see sweep.json's stability_detail) leaves its mode columns nan
+    for (std::size_t k = 0; k < static_cast<std::size_t>(h.stability_modes); ++k) {
+      const ModeFigures none{kNan, kNan, kNan, ""};
+      const ModeFigures& m = k < p.modes.size() ? p.modes[k] : none;
+      for (double v : {m.frequency_Hz, m.damping_ratio, m.growth_rate_per_s}) {
+        out += ",";
+        number(out, v);
+      }
+      out += "," + csvText(m.dominant);
     }
     out += "\n";
+  }
+  return out;
+}
+
+std::string stabilityMapCsv(const SweepResults& results) {
+  std::string out = "delta_p_m,l_m,points,damping_ratio,frequency_Hz,growth_rate_per_s,dominant\n";
+  for (const MapCell& c : mapCells(results)) {
+    number(out, c.delta_p_m);
+    out += ",";
+    number(out, c.l_m);
+    out += "," + std::to_string(c.points);
+    for (double v : {c.damping_ratio, c.frequency_Hz, c.growth_rate_per_s}) {
+      out += ",";
+      number(out, v);
+    }
+    out += "," + csvText(c.dominant) + "\n";
   }
   return out;
 }
@@ -153,6 +212,9 @@ std::string sweepJson(const SweepResults& results) {
   j["model_hash"] = h.model_hash;
   j["plan_hash"] = h.plan_hash;
   j["measure_phase"] = h.measure_phase;
+  if (h.stability_modes > 0) {
+    j["stability"] = {{"phase", h.stability_phase}, {"modes", h.stability_modes}};
+  }
   j["mass_kg"] = h.mass_kg;
   j["points_total"] = h.points_total;
   int stable = 0;
@@ -175,6 +237,10 @@ std::string sweepJson(const SweepResults& results) {
                       {"failure", failureName(p.failure)}};
     if (!p.failure_detail.empty()) r["failure_detail"] = p.failure_detail;
     r["phases"] = phases;
+    if (h.stability_modes > 0) {
+      r["stability"] = {{"phase", h.stability_phase}, {"modes", modesJson(p.modes, true)}};
+      if (!p.stability_detail.empty()) r["stability"]["detail"] = p.stability_detail;
+    }
     points.push_back(r);
   }
   j["points"] = points;
@@ -186,6 +252,12 @@ std::string sweepJson(const SweepResults& results) {
                    {"force_mean_N", roundedToMicro(c.force_mean_N)},
                    {"stable_fraction", roundedToMicro(c.stable_fraction)},
                    {"omega_ratio_max_back", roundedToMicro(c.omega_ratio_max_back)}});
+    if (h.stability_modes > 0) {
+      map.back()["least_damped"] = {{"frequency_Hz", roundedToMicro(c.frequency_Hz)},
+                                    {"damping_ratio", roundedToMicro(c.damping_ratio)},
+                                    {"growth_rate_per_s", roundedToMicro(c.growth_rate_per_s)},
+                                    {"dominant", c.dominant}};
+    }
   }
   j["map"] = map;
   ordered_json factors = ordered_json::array();
@@ -202,10 +274,16 @@ std::vector<std::string> writeSweepOutputs(const std::string& out_dir, const Swe
                                            bool plots) {
   const std::filesystem::path dir(out_dir);
   std::vector<std::string> written = {(dir / "sweep.csv").string(), (dir / "sweep.json").string()};
-  // both texts first: a failure in either leaves neither behind
+  // every text first: a failure in any leaves none behind
   const std::string csv = sweepCsv(results), json = sweepJson(results);
+  const bool stability = results.header.stability_modes > 0;
+  const std::string map_csv = stability ? stabilityMapCsv(results) : "";
   writeFileAtomically(written[0], csv);
   writeFileAtomically(written[1], json);
+  if (stability) {
+    written.push_back((dir / "stability_map.csv").string());
+    writeFileAtomically(written.back(), map_csv);
+  }
   if (plots) {
     for (const std::string& png : writeSweepPlots(out_dir, results)) written.push_back(png);
   }

@@ -20,13 +20,14 @@ struct MapSpec {
   std::string file, title, colour_label, label_format;
   double MapCell::*value;
   std::string palette;  ///< gnuplot palette and colour range
+  std::string phase;    ///< the phase the map reads
 };
 
 std::string mapScript(const MapSpec& spec, const SweepResults& results, const std::string& png) {
   std::ostringstream g;
   g << kTerminal << "set output '" << png << "'\n"
-    << "set title '" << spec.title << " (" << results.header.grid << ", phase "
-    << results.header.measure_phase << ")'\n"
+    << "set title '" << spec.title << " (" << results.header.grid << ", phase " << spec.phase
+    << ")'\n"
     << "set xlabel 'delta_p [m]'\nset ylabel 'plate position l [m]'\nset grid\n"
     << "set cblabel '" << spec.colour_label << "'\n"
     << spec.palette << "\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
@@ -61,15 +62,24 @@ std::string factorScript(const SweepResults& results, const std::string& png) {
 
 std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results) {
   const fs::path dir(out_dir);
-  const std::vector<MapSpec> maps = {
+  const std::string& measure = results.header.measure_phase;
+  std::vector<MapSpec> maps = {
       {"force_map.png", "mean pushing force", "force [N]", "%.1f", &MapCell::force_mean_N,
-       "set palette rgb 33,13,10\nset cbrange [0:*]"},
+       "set palette rgb 33,13,10\nset cbrange [0:*]", measure},
       {"stability_map.png", "stability: share of stable points", "stable fraction", "%.2f",
        &MapCell::stable_fraction,
-       "set palette defined (0 'red', 0.5 'orange', 1 'forest-green')\nset cbrange [0:1]"},
+       "set palette defined (0 'red', 0.5 'orange', 1 'forest-green')\nset cbrange [0:1]", measure},
       {"speed_ratio_map.png", "largest back-rotor speed ratio", "Omega / Omega_max", "%.2f",
-       &MapCell::omega_ratio_max_back, "set palette rgb 7,5,15\nset cbrange [0:1]"},
+       &MapCell::omega_ratio_max_back, "set palette rgb 7,5,15\nset cbrange [0:1]", measure},
   };
+  if (results.header.stability_modes > 0) {
+    // the stability margin: red where the least-damped mode is barely damped
+    maps.push_back({"damping_map.png", "damping ratio of the least-damped mode", "damping ratio",
+                    "%.3f", &MapCell::damping_ratio,
+                    "set palette defined (0 'red', 0.5 'orange', 1 'forest-green')\n"
+                    "set cbrange [0:*]",
+                    results.header.stability_phase});
+  }
   std::vector<std::string> written;
   for (const MapSpec& m : maps) {
     drawWithGnuplot(dir.string(), m.file,

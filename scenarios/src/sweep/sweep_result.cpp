@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 
 #include "../phase_metrics_json.hpp"
+#include "modes_json.hpp"
 
 namespace aerobull::scenarios::sweep {
 namespace {
@@ -23,6 +25,8 @@ ordered_json headerJson(const SweepHeader& h) {
           {"base", h.base},
           {"seed", h.seed},
           {"measure_phase", h.measure_phase},
+          {"stability_phase", h.stability_phase},
+          {"stability_modes", h.stability_modes},
           {"columns", h.columns},
           {"phases", h.phases},
           {"points_total", h.points_total},
@@ -38,6 +42,8 @@ SweepHeader headerFrom(const ordered_json& j) {
   h.base = j.at("base");
   h.seed = j.at("seed");
   h.measure_phase = j.at("measure_phase");
+  h.stability_phase = j.at("stability_phase");
+  h.stability_modes = j.at("stability_modes");
   h.columns = j.at("columns").get<std::vector<std::string>>();
   h.phases = j.at("phases").get<std::vector<std::string>>();
   h.points_total = j.at("points_total");
@@ -51,6 +57,31 @@ bool sameGrid(const SweepHeader& a, const SweepHeader& b) { return headerJson(a)
 
 }  // namespace
 
+ordered_json modesJson(const std::vector<ModeFigures>& modes, bool micro) {
+  const auto number = [micro](double v) { return micro ? roundedToMicro(v) : exactOrNull(v); };
+  ordered_json out = ordered_json::array();
+  for (const ModeFigures& m : modes) {
+    out.push_back({{"frequency_Hz", number(m.frequency_Hz)},
+                   {"damping_ratio", number(m.damping_ratio)},
+                   {"growth_rate_per_s", number(m.growth_rate_per_s)},
+                   {"dominant", m.dominant}});
+  }
+  return out;
+}
+
+std::vector<ModeFigures> modesFromJson(const ordered_json& j) {
+  std::vector<ModeFigures> out;
+  for (const auto& m : j) {
+    // a deadbeat mode's growth rate is -inf, written as null
+    const double growth = m.at("growth_rate_per_s").is_null()
+                              ? -std::numeric_limits<double>::infinity()
+                              : m.at("growth_rate_per_s").get<double>();
+    out.push_back({numberOrNan(m.at("frequency_Hz")), numberOrNan(m.at("damping_ratio")), growth,
+                   m.at("dominant")});
+  }
+  return out;
+}
+
 SweepHeader headerOf(const Grid& grid, const std::string& model_hash) {
   SweepHeader h;
   h.grid = grid.name;
@@ -58,6 +89,10 @@ SweepHeader headerOf(const Grid& grid, const std::string& model_hash) {
   h.base = grid.points.empty() ? "" : grid.points.front().scenario.name;
   h.seed = grid.seed;
   h.measure_phase = grid.measure_phase;
+  if (grid.stability) {
+    h.stability_phase = grid.stability->phase;
+    h.stability_modes = grid.stability->modes;
+  }
   h.columns = grid.columns;
   if (!grid.points.empty()) {
     for (const Phase& p : grid.points.front().scenario.phases) h.phases.push_back(p.name);
@@ -100,7 +135,9 @@ std::string shardJson(const Shard& shard) {
                       {"failure", failureName(p.failure)},
                       {"failure_detail", p.failure_detail},
                       {"stable", p.stable},
-                      {"phases", phases}});
+                      {"phases", phases},
+                      {"modes", modesJson(p.modes, false)},
+                      {"stability_detail", p.stability_detail}});
   }
   j["points"] = points;
   // nlohmann writes doubles with the shortest text that reads back to the same bits
@@ -130,6 +167,8 @@ Shard loadShard(const std::string& path) {
       r.failure_detail = p.at("failure_detail");
       r.stable = p.at("stable");
       for (const auto& m : p.at("phases")) r.phases.push_back(phaseMetricsFromJson(m));
+      r.modes = modesFromJson(p.at("modes"));
+      r.stability_detail = p.at("stability_detail");
       s.points.push_back(std::move(r));
     }
     return s;

@@ -3,7 +3,8 @@
 aerobull_add_test(NAME sweep_grid_test SOURCES grid_test.cpp LIBS aerobull::sweep LABELS fast)
 target_compile_definitions(sweep_grid_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-aerobull_add_test(NAME sweep_test SOURCES sweep_test.cpp LIBS aerobull::sweep LABELS fast)
+aerobull_add_test(NAME sweep_test SOURCES sweep_test.cpp LIBS aerobull::sweep aerobull_stability
+                  LABELS fast)
 target_compile_definitions(sweep_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME aerobull_sweep_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh

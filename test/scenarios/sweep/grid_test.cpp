@@ -133,5 +133,24 @@ TEST(Grid, StructuralMistakesAreNamed) {
   EXPECT_NE(e[0].find("the grid has no points"), std::string::npos) << e[0];
 }
 
+TEST(Grid, StabilityRequestDefaultsToTheMeasurePhaseAndIsChecked) {
+  const std::string head = "name: s\nbase: tiny_base.yaml\npoints: [{l_m: 0}]\n";
+  EXPECT_FALSE(parse(head).stability.has_value());  // off unless asked: it is slow
+  const Grid g = parse(head + "stability: {modes: 2}\n");
+  ASSERT_TRUE(g.stability.has_value());
+  EXPECT_EQ(g.stability->phase, "measure");
+  EXPECT_EQ(g.stability->modes, 2);
+  EXPECT_EQ(parse(head + "stability: {phase: contact}\n").stability->modes, 1);
+  auto e = errorsOf(head + "stability: {phase: hold}\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("g.yaml:4: stability.phase: no such phase"), std::string::npos) << e[0];
+  e = errorsOf(head + "stability: {modes: 11}\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0], "g.yaml:4: stability.modes: not a whole number in range (allowed: 1 .. 10)");
+  e = errorsOf(head + "stability: {mode: 1}\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("g.yaml:4: stability.mode: unknown key"), std::string::npos) << e[0];
+}
+
 }  // namespace
 }  // namespace aerobull::scenarios::sweep

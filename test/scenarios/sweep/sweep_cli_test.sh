@@ -46,6 +46,11 @@ done
 ls -A "$tmp/j2" | grep -q '^\.' && bad "temporary files left behind" || ok "no temporary files left"
 [[ $(wc -l <"$tmp/j2/sweep.csv") == 6 ]] && ok "one row per point" || bad "row count"
 
+# the stability option: the least-damped mode per point, its map and the CSV behind it
+"$bin" sweep "$data/stability_grid.yaml" --jobs 2 --out "$tmp/stab" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && [[ -s $tmp/stab/damping_map.png ]] && [[ $(wc -l <"$tmp/stab/stability_map.csv") == 3 ]] \
+  && ok "stability: damping_map.png and stability_map.csv" || { bad "stability sweep (rc $rc)"; cat "$tmp/e"; }
+
 # 3 shards, merged: byte-identical to the one-go run
 for i in 0 1 2; do
   "$bin" sweep "$data/tiny_grid.yaml" --shard "$i/3" --jobs 1 --out "$tmp/shards" >/dev/null 2>"$tmp/e" \

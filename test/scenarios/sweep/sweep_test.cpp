@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "aerobull/scenarios/closed_loop.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/runner.hpp"
+#include "aerobull/scenarios/stability/linearize.hpp"
 #include "aerobull/scenarios/sweep/executor.hpp"
 #include "aerobull/scenarios/sweep/grid.hpp"
 #include "aerobull/scenarios/sweep/slurm.hpp"
@@ -123,6 +125,63 @@ TEST_F(Sweep, APointIsItsScenarioRunAlone) {
   EXPECT_NEAR(m.force_mean_N, 22.0 * 0.8, 0.03 * 22.0 * 0.8);
 }
 
+TEST_F(Sweep, EachPointCarriesItsOscillationFigures) {
+  // the per-phase oscillation figures reach the CSV; the shard round trip (above) keeps them
+  const std::string csv = sweepCsv(*local_);
+  for (const char* column :
+       {",measure.force_p99_N,", ",measure.force_oscillation_amplitude_N,",
+        ",measure.pitch_oscillation_amplitude_deg,", ",measure.oscillation_verdict"}) {
+    EXPECT_NE(csv.find(column), std::string::npos) << column;
+  }
+  EXPECT_EQ(csv.find(",mode1."), std::string::npos) << "no modes unless the grid asks";
+  const PhaseMetrics& m = local_->points[2].phases[2];
+  EXPECT_GT(m.settled.force_p99_N, m.force_mean_N);
+  EXPECT_EQ(m.oscillation_verdict, "stable") << m.oscillation_verdict_reason;
+  EXPECT_NE(sweepJson(*local_).find("\"whole_phase\""), std::string::npos);
+}
+
+TEST(SweepStability, ModesPerPointTheSameOnAnyJobCountAndThroughShards) {
+  const Grid grid = loadGrid(kData + "/stability_grid.yaml", kScenarios, kModels);
+  const CompiledScene scene(grid.points.front().scenario.scene_path);
+  const auto run = [&](const std::vector<int>& indices, int jobs, int shard, int shards) {
+    SweepProgress quiet(false, "test", 0);
+    return Shard{headerOf(grid, scene.hash()), shard, shards,
+                 runPoints(grid, scene, indices, jobs, quiet)};
+  };
+  // one go on 2 jobs against 2 shards of one job each
+  const SweepResults one = mergeShards({run({0, 1}, 2, 0, 1)}, {"(local)"});
+  const fs::path dir = fs::temp_directory_path() / ("sweep_stab_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  for (int k = 0; k < 2; ++k) {
+    writeFileAtomically((dir / shardFileName(k, 2)).string(), shardJson(run({k}, 1, k, 2)));
+  }
+  const SweepResults merged = mergeShards(std::vector<std::string>{dir.string()});
+  fs::remove_all(dir);
+  EXPECT_EQ(sweepCsv(merged), sweepCsv(one));
+  EXPECT_EQ(sweepJson(merged), sweepJson(one));
+  EXPECT_EQ(stabilityMapCsv(merged), stabilityMapCsv(one));
+  const std::string csv = sweepCsv(one);
+  EXPECT_NE(csv.find(",mode1.frequency_Hz,mode1.damping_ratio,mode1.growth_rate_per_s,"
+                     "mode1.dominant,mode2.frequency_Hz,"),
+            std::string::npos);
+
+  // the modes are the ones `aerobull stability` finds at the measure phase's settled point
+  const PointResult& p = one.points[1];
+  ASSERT_EQ(p.modes.size(), 2u) << p.stability_detail;
+  ClosedLoop loop(grid.points[1].scenario);
+  ASSERT_TRUE(loop.runUntil(stability::settledPoint_s(loop, 2)));
+  const std::vector<analysis::Mode> modes = stability::linearize(loop).modes;
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(p.modes[k].damping_ratio, modes[k].damping_ratio);
+    EXPECT_EQ(p.modes[k].frequency_Hz, modes[k].frequency_Hz);
+    EXPECT_EQ(p.modes[k].dominant.rfind(modes[k].dominant.front().name + " ", 0), 0u);
+  }
+  EXPECT_LE(p.modes[0].damping_ratio, p.modes[1].damping_ratio);  // least damped first
+  // the map's data: one row per (delta_p, l) cell
+  const std::string map = stabilityMapCsv(one);
+  EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 2);
+}
+
 TEST(SweepMaps, CellsAggregateAndFmaxCountsStablePointsOnly) {
   SweepResults r;
   r.header.measure_phase = "m";
@@ -152,6 +211,14 @@ TEST(SweepMaps, CellsAggregateAndFmaxCountsStablePointsOnly) {
   EXPECT_DOUBLE_EQ(f[0].force_max_stable_N, 10.0);  // the 30 N point is unstable
   EXPECT_DOUBLE_EQ(f[0].factor, 10.0 / (2.0 * controller::kGravity_m_s2));
   EXPECT_DOUBLE_EQ(f[1].force_max_stable_N, 20.0);
+  // the least-damped mode of a cell is its points' lowest damping ratio; none linearized: NaN
+  r.points[0].modes = {{0.8, 0.09, -0.45, "yaw 0.90"}};
+  r.points[1].modes = {{0.7, 0.05, -0.22, "yaw 0.80"}};
+  const std::vector<MapCell> damped = mapCells(r);
+  EXPECT_DOUBLE_EQ(damped[0].damping_ratio, 0.05);
+  EXPECT_DOUBLE_EQ(damped[0].frequency_Hz, 0.7);
+  EXPECT_EQ(damped[0].dominant, "yaw 0.80");
+  EXPECT_TRUE(std::isnan(damped[1].damping_ratio));
 }
 
 TEST(SlurmScript, OneArrayTaskPerShardMappedToShardFlag) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,14 +29,23 @@ struct SweepPoint {
   double l_m = 0.0;                    ///< the measure phase's plate target l* [m] (map axis)
 };
 
+/// `stability: {phase: NAME, modes: N}`: each point also linearizes the closed loop at the
+/// settled point of `phase` and keeps its N least-damped modes (stability/linearize.hpp).
+struct StabilityRequest {
+  std::string phase;  ///< default: the measure phase
+  int modes = 1;      ///< 1 .. kMaxStabilityModes
+};
+inline constexpr int kMaxStabilityModes = 10;
+
 struct Grid {
   std::string name;
   std::string description;
   std::string source_path;
   std::string base_path;  ///< the base scenario file
   std::uint64_t seed = 1;
-  std::string measure_phase;         ///< the phase the maps read
-  std::vector<std::string> columns;  ///< swept parameter names, in column order
+  std::string measure_phase;                  ///< the phase the maps read
+  std::vector<std::string> columns;           ///< swept parameter names, in column order
+  std::optional<StabilityRequest> stability;  ///< off unless the grid asks (it is slow)
   std::vector<SweepPoint> points;
   double mass_kg = 0.0;  ///< vehicle mass of the base, for F / (m g)
   /// FNV-1a of every point's derived scenario text: identifies what a shard ran, so merge

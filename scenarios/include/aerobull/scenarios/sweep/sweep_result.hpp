@@ -13,6 +13,14 @@
 
 namespace aerobull::scenarios::sweep {
 
+/// One mode of a point's linearization (analysis::Mode, the figures a map reads).
+struct ModeFigures {
+  double frequency_Hz = 0.0;
+  double damping_ratio = 0.0;
+  double growth_rate_per_s = 0.0;  ///< Re s; -inf when deadbeat
+  std::string dominant;            ///< "yaw 0.62, x 0.21, ..." (formatDominant)
+};
+
 struct PointResult {
   int index = 0;
   std::uint64_t seed = 0;
@@ -23,6 +31,10 @@ struct PointResult {
   Failure failure = Failure::kNone;
   std::string failure_detail;
   bool stable = true;  ///< every phase stable and no failure
+  /// With the grid's `stability`: the least-damped modes, least damped first; empty when the
+  /// linearization could not be made, and then stability_detail says why.
+  std::vector<ModeFigures> modes;
+  std::string stability_detail;
 };
 
 /// Everything of the grid the outputs need: a merge works from shard files alone, so the grid
@@ -33,6 +45,8 @@ struct SweepHeader {
   std::string base;  ///< base scenario name
   std::uint64_t seed = 1;
   std::string measure_phase;
+  std::string stability_phase;  ///< empty: no linearization per point
+  int stability_modes = 0;      ///< modes kept per point (0 without stability)
   std::vector<std::string> columns;
   std::vector<std::string> phases;  ///< phase names of the base
   int points_total = 0;

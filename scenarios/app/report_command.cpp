@@ -27,12 +27,22 @@ std::string num(double v, int decimals) {
   return std::strtod(b, nullptr) == 0.0 ? std::string(b + (b[0] == '-' ? 1 : 0)) : b;
 }
 
+// a number field of summary.json; NaN when absent or null (not measured)
+double numberOf(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
 int reportCommand(const Paths& paths, const std::vector<std::string>& run_dirs,
                   const std::string& readme) {
   std::ostringstream t;
+  // The paper's peak rotor speeds (0.85, 0.9 of max) cannot be steady values by statics: they
+  // are compared with the whole phase's max / p99, the step's transient included.
   t << "| case | phase | delta_p [m] | l [m] | paper force [N] | sim force [N] (mean +- std) "
-       "| sim max [N] | paper max speed ratio | sim back / front ratio | paper | simulation |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| sim force p99 / max [N] | force oscillation amplitude [N] | paper max speed ratio "
+       "| sim back ratio, whole phase max / p99 | sim back / front ratio (settled max) | paper "
+       "| simulation (verdict / oscillation verdict) |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& dir : run_dirs) {
     nlohmann::json summary;
     std::ifstream in(dir + "/summary.json");
@@ -62,17 +72,27 @@ int reportCommand(const Paths& paths, const std::vector<std::string>& run_dirs,
       }
       if (!paper) continue;  // only phases the paper reports
       const bool done = p.value("completed", false);
+      const nlohmann::json whole = p.value("whole_phase", nlohmann::json::object());
+      // the whole phase also where a failure ended it: its peaks are what the paper compares
+      const auto pair = [](const nlohmann::json& j, const char* a, const char* b, int decimals) {
+        const double x = numberOf(j, a), y = numberOf(j, b);
+        return std::isfinite(x) ? num(x, decimals) + " / " + num(y, decimals) : std::string("-");
+      };
+      // the frequency only of an oscillation: at noise level the FFT's peak is noise
+      std::string oscillation = done ? num(numberOf(p, "force_oscillation_amplitude_N"), 2) : "-";
+      const std::string verdict = p.value("oscillation_verdict", "-");
+      const double f = numberOf(p, "force_oscillation_freq_Hz");
+      if (done && verdict != "stable" && std::isfinite(f))
+        oscillation += " at " + num(f, 2) + " Hz";
       t << "| " << name << " | " << phase << " | " << num(paper->delta_p_m, 1) << " | "
         << num(p.value("l_m", 0.0), 2) << " | " << num(paper->force_N, 0) << " | "
-        << (done ? num(p.value("force_mean_N", 0.0), 1) + " +- " +
-                       num(p.value("force_std_N", 0.0), 2)
+        << (done ? num(numberOf(p, "force_mean_N"), 1) + " +- " + num(numberOf(p, "force_std_N"), 2)
                  : "-")
-        << " | " << (done ? num(p.value("force_max_N", 0.0), 1) : "-") << " | "
-        << num(paper->max_speed_ratio, 2) << " | "
-        << (done ? num(p.value("omega_ratio_max_back", 0.0), 2) + " / " +
-                       num(p.value("omega_ratio_max_front", 0.0), 2)
-                 : "-")
-        << " | " << paper->behaviour << " | " << p.value("verdict", "") << " |\n";
+        << " | " << (done ? pair(p, "force_p99_N", "force_max_N", 1) : "-") << " | " << oscillation
+        << " | " << num(paper->max_speed_ratio, 2) << " | "
+        << pair(whole, "omega_ratio_max_back", "omega_ratio_p99_back", 2) << " | "
+        << (done ? pair(p, "omega_ratio_max_back", "omega_ratio_max_front", 2) : "-") << " | "
+        << paper->behaviour << " | " << p.value("verdict", "") << " / " << verdict << " |\n";
     }
   }
   std::cout << t.str();

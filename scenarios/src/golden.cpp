@@ -16,10 +16,34 @@ double metricOf(const PhaseMetrics& p, std::size_t i) {
       return p.force_mean_N;
     case 1:
       return p.omega_ratio_max_back;
-    default:
+    case 2:
       return p.omega_ratio_max_front;
+    case 3:
+      return p.settled.force_p99_N;
+    default:
+      return p.settled.force.amplitude;
   }
 }
+
+double floorOf(std::size_t i, const BandRule& rule) {
+  switch (i) {
+    case 1:
+    case 2:
+      return rule.floor_ratio;
+    case 4:
+      return rule.floor_amplitude_N;
+    default:
+      return rule.floor_force_N;
+  }
+}
+
+// JSON has no NaN: a value not measured is null
+nlohmann::ordered_json rounded4(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(std::round(v * 1e4) / 1e4 + 0.0)
+                          : nlohmann::ordered_json(nullptr);
+}
+
+double numberOrNan(const nlohmann::json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 
 std::string fixed(double v, int decimals) {
   std::ostringstream s;
@@ -53,15 +77,20 @@ Golden makeGolden(const std::string& scenario, const std::vector<std::uint64_t>&
         sq += v * v;
         ++n;
       }
-      const double mean = sum / n;
+      const double mean = sum / n;  // NaN when a seed did not measure it
       const double std = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
-      const double floor = m == 0 ? rule.floor_force_N : rule.floor_ratio;
-      gp.values.push_back({mean, std::max(rule.sigmas * std, floor)});
+      gp.values.push_back({mean, std::max(rule.sigmas * std, floorOf(m, rule))});
     }
     int stable = 0;
     for (const RunRecord& r : runs) stable += k < r.phases.size() && r.phases[k].stable ? 1 : 0;
     gp.stable_checked = stable == 0 || stable == static_cast<int>(runs.size());
     gp.stable = stable == static_cast<int>(runs.size());
+    gp.oscillation_verdict = runs.front().phases[k].oscillation_verdict;
+    for (const RunRecord& r : runs) {
+      if (k >= r.phases.size() || r.phases[k].oscillation_verdict != gp.oscillation_verdict) {
+        gp.oscillation_verdict.clear();
+      }
+    }
     g.phases.push_back(gp);
   }
   return g;
@@ -72,18 +101,20 @@ std::string goldenJson(const Golden& golden) {
   j["scenario"] = golden.scenario;
   j["regenerate"] = golden.regenerate;
   j["band_rule"] =
-      "band = max(4 x std across the seeds, floor); floor 0.25 N for forces, 0.01 for speed "
-      "ratios (see scenarios/include/aerobull/scenarios/golden.hpp)";
+      "band = max(4 x std across the seeds, floor); floor 0.25 N for forces and the force p99, "
+      "0.01 for speed ratios, 0.05 N for the force oscillation amplitude; the verdicts are "
+      "checked when every seed agreed (see scenarios/golden/README.md)";
   j["seeds"] = golden.seeds;
   auto phases = nlohmann::ordered_json::array();
   for (const GoldenPhase& p : golden.phases) {
     nlohmann::ordered_json r;
     r["name"] = p.name;
     for (std::size_t m = 0; m < p.values.size(); ++m) {
-      r[goldenMetricNames()[m]] = {{"value", std::round(p.values[m].value * 1e4) / 1e4},
-                                   {"band", std::round(p.values[m].band * 1e4) / 1e4}};
+      r[goldenMetricNames()[m]] = {{"value", rounded4(p.values[m].value)},
+                                   {"band", rounded4(p.values[m].band)}};
     }
     if (p.stable_checked) r["stable"] = p.stable;
+    if (!p.oscillation_verdict.empty()) r["oscillation_verdict"] = p.oscillation_verdict;
     phases.push_back(r);
   }
   j["phases"] = phases;
@@ -104,10 +135,11 @@ Golden loadGolden(const std::string& path) {
       GoldenPhase gp;
       gp.name = p.at("name").get<std::string>();
       for (const std::string& m : goldenMetricNames()) {
-        gp.values.push_back({p.at(m).at("value").get<double>(), p.at(m).at("band").get<double>()});
+        gp.values.push_back({numberOrNan(p.at(m).at("value")), numberOrNan(p.at(m).at("band"))});
       }
       gp.stable_checked = p.contains("stable");
       gp.stable = p.value("stable", true);
+      gp.oscillation_verdict = p.value("oscillation_verdict", "");
       g.phases.push_back(gp);
     }
     return g;
@@ -127,8 +159,9 @@ std::vector<std::string> compareWithGolden(const Golden& golden, const RunRecord
     const GoldenPhase& g = golden.phases[k];
     const PhaseMetrics& p = run.phases[k];
     for (std::size_t m = 0; m < g.values.size(); ++m) {
+      if (std::isnan(g.values[m].value)) continue;  // a seed never measured it
       const double v = metricOf(p, m), off = std::abs(v - g.values[m].value);
-      if (off > g.values[m].band) {
+      if (!(off <= g.values[m].band)) {  // a NaN run value is outside too
         out.push_back("phase " + g.name + ": " + goldenMetricNames()[m] + " " + fixed(v, 3) +
                       " outside " + fixed(g.values[m].value, 3) + " +- " +
                       fixed(g.values[m].band, 3) + " (by " + fixed(off - g.values[m].band, 3) +
@@ -138,6 +171,10 @@ std::vector<std::string> compareWithGolden(const Golden& golden, const RunRecord
     if (g.stable_checked && g.stable != p.stable) {
       out.push_back("phase " + g.name + ": verdict " + (p.stable ? "stable" : p.verdict) +
                     ", golden " + (g.stable ? "stable" : "unstable"));
+    }
+    if (!g.oscillation_verdict.empty() && g.oscillation_verdict != p.oscillation_verdict) {
+      out.push_back("phase " + g.name + ": oscillation verdict " + p.oscillation_verdict + " (" +
+                    p.oscillation_verdict_reason + "), golden " + g.oscillation_verdict);
     }
   }
   return out;

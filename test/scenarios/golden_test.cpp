@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -15,6 +16,9 @@ RunRecord run(double force) {
   p.force_mean_N = force;
   p.omega_ratio_max_back = 0.6;
   p.omega_ratio_max_front = 0.4;
+  p.settled.force_p99_N = 13.5;
+  p.settled.force.amplitude = 0.15;
+  p.oscillation_verdict = "stable";
   r.phases.push_back(p);
   return r;
 }
@@ -34,6 +38,36 @@ TEST(Golden, BandFromSeedsAndRoundTrip) {
   EXPECT_NE(off[0].find("phase push: force_mean_N 14.000 outside 13.000 +- 0.800 (by 0.200)"),
             std::string::npos)
       << off[0];
+  std::remove(path.c_str());
+}
+
+TEST(Golden, OscillationFiguresAndVerdictArePinned) {
+  RunRecord other = run(13.1);
+  other.phases[0].oscillation_verdict = "oscillating";
+  Golden g = makeGolden("t", {1, 2}, {run(13.0), other}, "cmd");
+  EXPECT_TRUE(g.phases[0].oscillation_verdict.empty()) << "seeds disagree: not checked";
+  g = makeGolden("t", {1, 2}, {run(13.0), run(13.0)}, "cmd");
+  EXPECT_EQ(g.phases[0].oscillation_verdict, "stable");
+  EXPECT_NEAR(g.phases[0].values[3].value, 13.5, 1e-9);  // force_p99_N
+  EXPECT_NEAR(g.phases[0].values[4].band, 0.05, 1e-12) << "amplitude floor";
+  const auto off = compareWithGolden(g, other);
+  ASSERT_EQ(off.size(), 1u);
+  EXPECT_EQ(off[0].rfind("phase push: oscillation verdict oscillating (), golden stable", 0), 0u)
+      << off[0];
+  RunRecord louder = run(13.0);
+  louder.phases[0].settled.force.amplitude = 0.5;  // an oscillation appeared
+  ASSERT_EQ(compareWithGolden(g, louder).size(), 1u);
+  EXPECT_NE(compareWithGolden(g, louder)[0].find("force_oscillation_amplitude_N 0.500 outside"),
+            std::string::npos);
+  // a figure no seed measured (a phase a failure never reached) is null and not checked
+  RunRecord unreached = run(0.0);
+  unreached.phases[0].settled.force_p99_N = std::nan("");
+  g = makeGolden("t", {1}, {unreached}, "cmd");
+  const std::string path = ::testing::TempDir() + "golden_null.json";
+  std::ofstream(path) << goldenJson(g);
+  const Golden back = loadGolden(path);
+  EXPECT_TRUE(std::isnan(back.phases[0].values[3].value));
+  EXPECT_TRUE(compareWithGolden(back, unreached).empty());
   std::remove(path.c_str());
 }
 

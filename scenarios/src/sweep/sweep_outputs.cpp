@@ -70,10 +70,7 @@ std::vector<MapCell> mapCells(const SweepResults& results) {
       c.omega_ratio_max_back = std::max(c.omega_ratio_max_back, m->omega_ratio_max_back);
       ++measured_points[{p.delta_p_m, p.l_m}];
     }
-  }
-  // the least-damped mode of the cell (first point on ties: the grid's order)
-  for (const PointResult& p : results.points) {
-    MapCell& c = cells[{p.delta_p_m, p.l_m}];
+    // the least-damped mode of the cell (first point on ties: the grid's order)
     if (!p.modes.empty() && !(p.modes.front().damping_ratio >= c.damping_ratio)) {
       c.damping_ratio = p.modes.front().damping_ratio;
       c.frequency_Hz = p.modes.front().frequency_Hz;
@@ -171,7 +168,7 @@ std::string sweepCsv(const SweepResults& results) {
       }
       out += "," + csvText(m.oscillation_verdict);
     }
-    // a point not linearized (see sweep.json's stability_detail) leaves its mode columns nan
+    // a point not linearized (sweep.json's stability.detail says why) has nan mode columns
     for (std::size_t k = 0; k < static_cast<std::size_t>(h.stability_modes); ++k) {
       const ModeFigures none{kNan, kNan, kNan, ""};
       const ModeFigures& m = k < p.modes.size() ? p.modes[k] : none;

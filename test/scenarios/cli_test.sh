@@ -34,6 +34,22 @@ done
 ls -A "$tmp/run" | grep -q '^\.' && bad "temporary files left behind" || ok "no temporary files left"
 grep -q '"force_mean_N"' "$tmp/run/summary.json" && ok "summary has force_mean_N" || bad "summary fields"
 
+# report: the paper's peak rotor speed beside the whole phase's max / p99 (not the settled max),
+# the force oscillation's frequency shown only when the oscillation verdict is not stable
+mkdir -p "$tmp/rep"
+cat >"$tmp/rep/summary.json" <<'JSON'
+{"scenario": "case2", "phases": [{"name": "push_0.8", "completed": true, "l_m": 0.0,
+ "force_mean_N": 17.4, "force_std_N": 0.06, "force_p99_N": 17.5, "force_max_N": 17.6,
+ "force_oscillation_amplitude_N": 0.8, "force_oscillation_freq_Hz": 1.5,
+ "omega_ratio_max_back": 0.62, "omega_ratio_max_front": 0.5, "verdict": "stable",
+ "oscillation_verdict": "oscillating", "whole_phase": {"omega_ratio_max_back": 0.88,
+ "omega_ratio_p99_back": 0.8}}]}
+JSON
+"$bin" report "$tmp/rep" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && grep -qF '| case2 | push_0.8 | 0.8 | 0.00 | 20 | 17.4 +- 0.06 | 17.5 / 17.6 | 0.80 at 1.50 Hz | 0.85 | 0.88 / 0.80 | 0.62 / 0.50 |' "$tmp/o" \
+  && grep -qF '| stable / oscillating |' "$tmp/o" && ok "report: whole-phase peaks beside the paper's" \
+  || { bad "report row (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
+
 # unknown subcommand / option: exit 2
 "$bin" fly >/dev/null 2>&1; rc=$?
 [[ $rc == 2 ]] && ok "unknown command exits 2" || bad "unknown command exit $rc"

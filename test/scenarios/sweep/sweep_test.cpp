@@ -13,6 +13,7 @@
 #include "aerobull/scenarios/stability/linearize.hpp"
 #include "aerobull/scenarios/sweep/executor.hpp"
 #include "aerobull/scenarios/sweep/grid.hpp"
+#include "aerobull/scenarios/sweep/point_stability.hpp"
 #include "aerobull/scenarios/sweep/slurm.hpp"
 #include "aerobull/scenarios/sweep/sweep_outputs.hpp"
 #include "aerobull/scenarios/sweep/sweep_result.hpp"
@@ -180,6 +181,13 @@ TEST(SweepStability, ModesPerPointTheSameOnAnyJobCountAndThroughShards) {
   // the map's data: one row per (delta_p, l) cell
   const std::string map = stabilityMapCsv(one);
   EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 2);
+
+  // a point that cannot be linearized is a result with its reason, not an error of the sweep
+  Scenario mocap = grid.points[0].scenario;
+  mocap.plant.mocap_velocity = true;
+  std::string detail;
+  EXPECT_TRUE(leastDampedModes(mocap, *grid.stability, detail).empty());
+  EXPECT_EQ(detail.rfind("no linearization: linearize: the mocap velocity path", 0), 0u) << detail;
 }
 
 TEST(SweepMaps, CellsAggregateAndFmaxCountsStablePointsOnly) {

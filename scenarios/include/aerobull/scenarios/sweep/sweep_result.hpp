@@ -18,7 +18,7 @@ struct ModeFigures {
   double frequency_Hz = 0.0;
   double damping_ratio = 0.0;
   double growth_rate_per_s = 0.0;  ///< Re s; -inf when deadbeat
-  std::string dominant;            ///< "yaw 0.62, x 0.21, ..." (formatDominant)
+  std::string dominant;  ///< the dominant states and shares: "yaw 0.36, yaw integral 0.36"
 };
 
 struct PointResult {

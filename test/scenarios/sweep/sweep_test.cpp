@@ -141,20 +141,19 @@ TEST_F(Sweep, EachPointCarriesItsOscillationFigures) {
   EXPECT_NE(sweepJson(*local_).find("\"whole_phase\""), std::string::npos);
 }
 
-TEST(SweepStability, ModesPerPointTheSameOnAnyJobCountAndThroughShards) {
+TEST(SweepStability, ModesPerPointThroughShardsAndAsTheStabilityCommandFindsThem) {
+  // linearizations are the slow part (under ASan most of all): three in all, two on 2 jobs
   const Grid grid = loadGrid(kData + "/stability_grid.yaml", kScenarios, kModels);
   const CompiledScene scene(grid.points.front().scenario.scene_path);
-  const auto run = [&](const std::vector<int>& indices, int jobs, int shard, int shards) {
-    SweepProgress quiet(false, "test", 0);
-    return Shard{headerOf(grid, scene.hash()), shard, shards,
-                 runPoints(grid, scene, indices, jobs, quiet)};
-  };
-  // one go on 2 jobs against 2 shards of one job each
-  const SweepResults one = mergeShards({run({0, 1}, 2, 0, 1)}, {"(local)"});
+  SweepProgress quiet(false, "test", 0);
+  const Shard whole{headerOf(grid, scene.hash()), 0, 1, runPoints(grid, scene, {0, 1}, 2, quiet)};
+  const SweepResults one = mergeShards({whole}, {"(local)"});
+  // the same points as 2 shard files (shard k holds point k) merge to the same bytes
   const fs::path dir = fs::temp_directory_path() / ("sweep_stab_" + std::to_string(getpid()));
   fs::create_directories(dir);
   for (int k = 0; k < 2; ++k) {
-    writeFileAtomically((dir / shardFileName(k, 2)).string(), shardJson(run({k}, 1, k, 2)));
+    const Shard s{whole.header, k, 2, {whole.points[static_cast<std::size_t>(k)]}};
+    writeFileAtomically((dir / shardFileName(k, 2)).string(), shardJson(s));
   }
   const SweepResults merged = mergeShards(std::vector<std::string>{dir.string()});
   fs::remove_all(dir);
@@ -166,7 +165,8 @@ TEST(SweepStability, ModesPerPointTheSameOnAnyJobCountAndThroughShards) {
                      "mode1.dominant,mode2.frequency_Hz,"),
             std::string::npos);
 
-  // the modes are the ones `aerobull stability` finds at the measure phase's settled point
+  // the modes (computed in the 2-job pool) are the ones `aerobull stability` finds at the
+  // measure phase's settled point, computed here alone
   const PointResult& p = one.points[1];
   ASSERT_EQ(p.modes.size(), 2u) << p.stability_detail;
   ClosedLoop loop(grid.points[1].scenario);

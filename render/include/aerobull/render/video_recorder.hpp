@@ -21,8 +21,11 @@ namespace aerobull::render {
 struct VideoSettings {
   std::string output_path;  ///< MP4 to write; empty: no video
   std::string frames_dir;   ///< directory for frame_%06d.png; empty: no PNG export
-  double fps = 30.0;        ///< frames per second of simulation time [1/s]
-  RenderSettings render;    ///< size, camera, shadows, multisampling, arrows
+  double fps = 30.0;        ///< frames per second of the video [1/s]
+  /// Seconds of simulation per second of video: 1 plays in real time, 8 is an 8x time-lapse
+  /// (fps / speed frames per simulated second), 0.5 slow motion.
+  double speed = 1.0;
+  RenderSettings render;  ///< size, camera, shadows, multisampling, arrows
   /// ffmpeg program, preset, crf, queue length. Size, fps and output are taken from above.
   EncoderSettings encoder;
 };
@@ -38,7 +41,9 @@ struct VideoSettings {
 ///
 /// Rendering happens on the calling thread (llvmpipe already spreads one frame over all cores,
 /// so a separate render thread would not make frames faster); encoding runs on the encoder's
-/// writer thread, overlapping with the simulation.
+/// writer thread and in ffmpeg, overlapping with the simulation. Without a PNG export a frame is
+/// read by glReadPixels straight into a buffer of the encoder's bounded queue and reaches
+/// ffmpeg's pipe without another copy (see VideoEncoder::acquire).
 class VideoRecorder {
  public:
   /// @throws RenderError / std::invalid_argument as OffscreenRenderer, VideoEncoder,

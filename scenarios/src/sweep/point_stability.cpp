@@ -10,8 +10,9 @@ namespace aerobull::scenarios::sweep {
 
 std::vector<ModeFigures> leastDampedModes(const Scenario& scenario, const StabilityRequest& request,
                                           std::string& detail) {
-  // the same closed loop as runScenario() with the point's seed: the point's own run
-  ClosedLoop loop(scenario);
+  // the same closed loop as runScenario() with the point's seed: the point's own run, on the
+  // plant's smooth counterpart as `aerobull stability` linearizes it (stability::linearizable)
+  ClosedLoop loop(stability::linearizable(scenario).scenario);
   const int phase = stability::phaseIndex(loop.scenario(), request.phase);
   const double at_s = stability::settledPoint_s(loop, phase);
   if (!loop.runUntil(at_s)) {

@@ -182,12 +182,19 @@ TEST(SweepStability, ModesPerPointThroughShardsAndAsTheStabilityCommandFindsThem
   const std::string map = stabilityMapCsv(one);
   EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 2);
 
-  // a point that cannot be linearized is a result with its reason, not an error of the sweep
+  // a point that cannot be linearized is a result with its reason, not an error of the sweep:
+  // with the wall 0.2 m from O_B the front rotors' hulls (0.25 m ahead) start inside it
+  Scenario crashing = grid.points[0].scenario;
+  crashing.wall.distance_m = crashing.initial.position_W_m.x() + 0.2;
+  std::string detail;
+  EXPECT_TRUE(leastDampedModes(crashing, *grid.stability, detail).empty());
+  EXPECT_EQ(detail.rfind("the run ended at t = ", 0), 0u) << detail;
+  EXPECT_NE(detail.find("touched the wall"), std::string::npos) << detail;
+
+  // the mocap velocity path is linearized through its smooth counterpart
   Scenario mocap = grid.points[0].scenario;
   mocap.plant.mocap_velocity = true;
-  std::string detail;
-  EXPECT_TRUE(leastDampedModes(mocap, *grid.stability, detail).empty());
-  EXPECT_EQ(detail.rfind("no linearization: linearize: the mocap velocity path", 0), 0u) << detail;
+  EXPECT_EQ(leastDampedModes(mocap, *grid.stability, detail).size(), 2u) << detail;
 }
 
 TEST(SweepMaps, CellsAggregateAndFmaxCountsStablePointsOnly) {

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <set>
@@ -36,6 +35,10 @@ constexpr const char* kRenamedKI = "KI_Nm_s";
 constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
 // 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
 constexpr double kEeDampingMax_N_s_m = 1e4;
+// sizes of the lists (README, "Input limits"; the file's size and nesting are
+// yaml_diagnostics.hpp's): the shipped cases have 7 phases and 8 paper points
+constexpr std::size_t kMaxPhases = 1000;
+constexpr std::size_t kMaxPaperPoints = 1000;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -250,6 +253,11 @@ void readPhases(Reader& r, const YAML::Node& n, Scenario& s) {
     r.error(n, "phases", "must be a non-empty list", "a list of at least one phase");
     return;
   }
+  if (n.size() > kMaxPhases) {
+    r.error(n, "phases", std::to_string(n.size()) + " phases",
+            "1 .. " + std::to_string(kMaxPhases) + " phases");
+    return;
+  }
   const double plate_limit = s.controller.vehicle.plate_limit_m;
   double plate = s.initial.plate_m, pitch = 0.0, yaw = s.initial.yaw_rad;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -363,7 +371,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
   const YAML::Node pts = root["paper_points"];
   if (pts.IsDefined()) {
     if (!pts.IsSequence()) r.error(pts, "paper_points", "must be a list", "[{delta_p_m, force_N}]");
-    for (std::size_t i = 0; pts.IsSequence() && i < pts.size(); ++i) {
+    const bool too_many = pts.IsSequence() && pts.size() > kMaxPaperPoints;
+    if (too_many) {
+      r.error(pts, "paper_points", std::to_string(pts.size()) + " points",
+              "at most " + std::to_string(kMaxPaperPoints) + " points");
+    }
+    for (std::size_t i = 0; !too_many && pts.IsSequence() && i < pts.size(); ++i) {
       const std::string path = "paper_points[" + std::to_string(i) + "]";
       if (!r.isMap(pts[i], path)) continue;
       r.checkKeys(pts[i], path, {"phase", "delta_p_m", "force_N", "max_speed_ratio", "behaviour"});
@@ -391,11 +404,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
 }
 
 Scenario loadScenario(const std::string& path, const std::string& models_dir) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ":0: (file): cannot open the scenario file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path, fs::path(path).parent_path().string(), models_dir);
+  return parseScenario(readYamlFile(path, "scenario"), path, fs::path(path).parent_path().string(),
+                       models_dir);
 }
 
 }  // namespace aerobull::scenarios

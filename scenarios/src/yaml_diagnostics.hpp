@@ -1,7 +1,8 @@
 // What the scenario, sweep grid and calibration readers share: one message format for every
 // problem in a YAML file, "file:line: field: what is wrong (allowed: ...)", each reported once;
 // the readers of the fields they have in common (numbers, 3-vectors, seeds, key lists); and
-// parsing the text with syntax errors in that same format.
+// parsing the text with syntax errors in that same format; reading a file within the size, nesting
+// and node limits below (each broken limit is one line naming the file and the allowed range).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -9,8 +10,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +22,16 @@
 #include "aerobull/scenarios/multi_message_error.hpp"
 
 namespace aerobull::scenarios {
+
+// Limits of every YAML file the scenario, grid and calibration readers take (README, "Input
+// limits"). Shipped files are far inside them (scenarios < 4 KB, nesting 4, < 200 nodes); a
+// file beyond one is a mistake or hostile, refused before its content is read any further.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 1u << 20;  // 1 MiB
+/// Levels of lists and mappings (a scenario's phases[i].waypoint_m is 4).
+inline constexpr int kMaxYamlNestingDepth = 16;
+/// Nodes counted with every alias expanded: an alias of an alias ("billion laughs") is refused
+/// instead of being expanded by the grid's YAML emitter.
+inline constexpr std::size_t kMaxYamlNodes = 100000;
 
 /// Collects messages into `errors`; readers of typed fields build on it.
 class YamlDiagnostics {
@@ -78,11 +92,17 @@ class YamlDiagnostics {
   void checkKeys(const YAML::Node& map, const std::string& path,
                  const std::vector<std::string>& known) {
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyText(kv.first);
       if (std::find(known.begin(), known.end(), key) == known.end()) {
         error(kv.first, path.empty() ? key : path + "." + key, "unknown key", joinList(known));
       }
     }
+  }
+
+  /// A mapping key as text. YAML allows lists, mappings and null as keys, which no reader
+  /// knows: they read as "(not a string)", an unknown key, instead of a conversion exception.
+  static std::string keyText(const YAML::Node& key) {
+    return key.IsScalar() ? key.Scalar() : "(not a string)";
   }
 
   /// "a, b, c": the lists of allowed names in the messages.
@@ -102,14 +122,88 @@ class YamlDiagnostics {
   std::set<std::string> seen_;
 };
 
-/// The document in `text`; a syntax error throws ScenarioError naming `file` and the line.
+/// Throws ScenarioError when `root` nests lists and mappings deeper than kMaxYamlNestingDepth or
+/// holds more than kMaxYamlNodes nodes (aliases expanded). Walks with its own stack: a deep
+/// document cannot overflow the call stack here.
+inline void checkYamlShape(const YAML::Node& root, const std::string& file) {
+  struct Item {
+    YAML::Node node;
+    int depth;  // lists and mappings from the root down to this node, itself included
+  };
+  std::vector<Item> stack{{root, root.IsMap() || root.IsSequence() ? 1 : 0}};
+  std::size_t nodes = 0;
+  while (!stack.empty()) {
+    const Item item = stack.back();
+    stack.pop_back();
+    if (++nodes > kMaxYamlNodes) {
+      throw ScenarioError({file + ":" + std::to_string(YamlDiagnostics::lineOf(item.node)) +
+                           ": (file): more than " + std::to_string(kMaxYamlNodes) +
+                           " values, aliases expanded (allowed: at most " +
+                           std::to_string(kMaxYamlNodes) + ")"});
+    }
+    if (item.depth > kMaxYamlNestingDepth) {
+      throw ScenarioError({file + ":" + std::to_string(YamlDiagnostics::lineOf(item.node)) +
+                           ": (file): lists and mappings nested " + std::to_string(item.depth) +
+                           " deep (allowed: at most " + std::to_string(kMaxYamlNestingDepth) +
+                           " levels)"});
+    }
+    auto push = [&](const YAML::Node& child) {
+      stack.push_back({child, item.depth + (child.IsMap() || child.IsSequence() ? 1 : 0)});
+    };
+    if (item.node.IsSequence()) {
+      for (const YAML::Node& child : item.node) push(child);
+    } else if (item.node.IsMap()) {
+      for (const auto& kv : item.node) {
+        push(kv.first);
+        push(kv.second);
+      }
+    }
+  }
+}
+
+/// The document in `text`; a syntax error, a text over kMaxYamlFileBytes or a document beyond
+/// checkYamlShape's limits throws ScenarioError naming `file` and the line.
 inline YAML::Node parseYamlDocument(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxYamlFileBytes) {
+    throw ScenarioError({file + ":0: (file): " + std::to_string(text.size()) +
+                         " bytes (allowed: at most " + std::to_string(kMaxYamlFileBytes) +
+                         " bytes)"});
+  }
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ": (file): " + e.msg +
                          " (allowed: valid YAML)"});
   }
+  checkYamlShape(root, file);
+  return root;
+}
+
+/// The text of the `what` file ("scenario", "grid") at `path`. A folder, a device or a file
+/// over kMaxYamlFileBytes is refused by one line before anything is read.
+inline std::string readYamlFile(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) {
+    throw ScenarioError(
+        {path + ":0: (file): is a directory, not a " + what + " file (allowed: a YAML file)"});
+  }
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    throw ScenarioError({path + ":0: (file): not a regular file (allowed: a YAML file)"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({path + ":0: (file): cannot open the " + what + " file"});
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxYamlFileBytes) {
+    throw ScenarioError({path + ":0: (file): " + std::to_string(size) +
+                         " bytes (allowed: at most " + std::to_string(kMaxYamlFileBytes) +
+                         " bytes)"});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace aerobull::scenarios

@@ -5,9 +5,13 @@
 #include <cctype>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
+#include "aerobull/model_tools/mesh_conversion.hpp"
 #include "aerobull/model_tools/model_tool_error.hpp"
 #include "aerobull/model_tools/urdf_import.hpp"
+#include "aerobull/model_tools/urdf_reader.hpp"
 #include "model_test_support.hpp"
 
 namespace aerobull::model_tools {
@@ -64,6 +68,62 @@ INSTANTIATE_TEST_SUITE_P(
                       // its package:// mesh without a --package for it
                       BadInput{"mesh_robot.urdf", "package 'test_meshes' not found"}),
     testName);
+
+// The input limits (README, "Input limits"), each one line naming the file and the range.
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InvalidModelError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(InputLimits, AMeshFileOverSixtyFourMebibytesIsRefusedBeforeReading) {
+  ScratchDir dir;
+  const std::string mesh = dir.path() + "/huge.stl";
+  std::ofstream(mesh).close();
+  fs::resize_file(mesh, (std::uintmax_t{64} << 20) + 1);  // sparse: nothing is written
+  EXPECT_EQ(messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); }),
+            mesh + ": mesh file of 67108865 bytes (allowed: at most 67108864 bytes)");
+  EXPECT_FALSE(fs::exists(dir.path() + "/o"));
+}
+
+TEST(InputLimits, MeshVertexAndFaceCountsAreBounded) {
+  // box_mm.stl: 12 triangles, imported as 36 vertices (3 per facet; joined after the check)
+  ScratchDir dir;
+  const std::string box = dataDir() + "/box_mm.stl", out = dir.path() + "/box.obj";
+  EXPECT_EQ(convertMeshToObj(box, Eigen::Vector3d::Ones(), out).triangles, 12);
+  MeshLimits few_vertices;
+  few_vertices.max_vertices = 35;
+  EXPECT_EQ(messageOf([&] { convertMeshToObj(box, Eigen::Vector3d::Ones(), out, few_vertices); }),
+            box + ": mesh of 36 vertices (allowed: at most 35 vertices)");
+  MeshLimits few_faces;
+  few_faces.max_triangles = 11;
+  EXPECT_EQ(messageOf([&] { convertMeshToObj(box, Eigen::Vector3d::Ones(), out, few_faces); }),
+            box + ": mesh of 12 faces (allowed: at most 11 triangles)");
+  // the defaults are the README's
+  EXPECT_EQ(MeshLimits{}.max_file_bytes, std::uintmax_t{64} << 20);
+  EXPECT_EQ(MeshLimits{}.max_vertices, 1000000u);
+  EXPECT_EQ(MeshLimits{}.max_triangles, 2000000u);
+}
+
+TEST(InputLimits, UrdfLinksAndJointsAreBounded) {
+  auto robot = [](int links, int joints) {
+    std::string xml = "<robot name=\"r\">\n";
+    for (int i = 0; i < links; ++i) xml += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+    for (int i = 0; i < joints; ++i) {
+      xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"l0\"/>" +
+             "<child link=\"l" + std::to_string(i + 1) + "\"/></joint>\n";
+    }
+    return xml + "</robot>\n";
+  };
+  EXPECT_NO_THROW(readUrdfString(robot(1000, 999), "r.urdf"));
+  EXPECT_EQ(messageOf([&] { readUrdfString(robot(1001, 1000), "r.urdf"); }),
+            "r.urdf: 1001 <link> elements (allowed: at most 1000 links)");
+  EXPECT_EQ(messageOf([&] { readUrdfString(robot(1000, 1001), "r.urdf"); }),
+            "r.urdf: 1001 <joint> elements (allowed: at most 1000 joints)");
+}
 
 }  // namespace
 }  // namespace aerobull::model_tools

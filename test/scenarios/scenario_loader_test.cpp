@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <regex>
 
 namespace aerobull::scenarios {
@@ -129,6 +133,98 @@ TEST(ScenarioLoader, EeModelOptionsReachTheModelOptionsStruct) {
   EXPECT_FALSE(s.plant.model.wall.has_value());  // Scenario::wall is the one wall pose
   expectOneError(variant("phases:", "plant: {ee_damping_N_s_m: -1}\nphases:"),
                  "3: plant.ee_damping_N_s_m", "out of range");
+}
+
+// The input limits (README, "Input limits"): yaml_diagnostics.hpp for the file's size, nesting
+// and nodes, scenario_loader.cpp for the lists. Each is one line naming the file and the range.
+std::string phaseList(std::size_t n, const std::string& phase) {
+  std::string y = "name: t\nscene: scenes/pushing.xml\nphases:\n";
+  for (std::size_t i = 0; i < n; ++i) y += "  - " + phase + "\n";
+  return y;
+}
+
+TEST(ScenarioLoader, AFileOverOneMebibyteIsRefusedBeforeParsing) {
+  const std::string big = std::string(kValid) + "#" + std::string(1u << 20, 'x') + "\n";
+  expectOneError(big, "0: (file)", "bytes (allowed: at most 1048576 bytes)");
+  const std::string path = ::testing::TempDir() + "/big_scenario.yaml";
+  std::ofstream(path) << big;
+  try {
+    loadScenario(path, kModels);
+    ADD_FAILURE() << "loaded";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.messages().size(), 1u);
+    EXPECT_EQ(e.messages()[0], path + ":0: (file): " + std::to_string(big.size()) +
+                                   " bytes (allowed: at most 1048576 bytes)");
+  }
+  std::remove(path.c_str());
+}
+
+TEST(ScenarioLoader, NestingDeeperThanSixteenLevelsIsRefused) {
+  // the root mapping is level 1: 15 more lists reach the limit, 16 go beyond it
+  auto nested = [](int lists) {
+    return std::string(kValid) + "extra: " + std::string(lists, '[') + std::string(lists, ']');
+  };
+  expectOneError(nested(15), "6: extra", "unknown key");
+  expectOneError(nested(16), "6: (file)", "nested 17 deep (allowed: at most 16 levels)");
+}
+
+TEST(ScenarioLoader, AliasesExpandingBeyondTheNodeLimitAreRefused) {
+  // five levels of ten aliases each: 10^5 scalars once expanded
+  std::string y = std::string(kValid) + "extra:\n  - &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 5; ++level) {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    y += "  - &a" + std::to_string(level) + " [" + prev;
+    for (int k = 1; k < 10; ++k) y += ", " + prev;
+    y += "]\n";
+  }
+  expectOneError(y, "", "values, aliases expanded (allowed: at most 100000)");
+}
+
+TEST(ScenarioLoader, MoreThanAThousandPhasesAreRefused) {
+  const std::string phase = "{name: p, duration_s: 1, waypoint_m: [0, 0, 1]}";
+  EXPECT_TRUE(errorsOf(phaseList(1000, phase)).empty());
+  expectOneError(phaseList(1001, phase), "4: phases", "1001 phases (allowed: 1 .. 1000 phases)");
+}
+
+TEST(ScenarioLoader, MoreThanAThousandPaperPointsAreRefused) {
+  std::string y = std::string(kValid) + "paper_points:\n";
+  for (int i = 0; i < 1001; ++i) y += "  - {phase: push, delta_p_m: 0.6}\n";
+  expectOneError(y, "7: paper_points", "1001 points (allowed: at most 1000 points)");
+}
+
+TEST(ScenarioLoader, AKeyThatIsNotAStringIsAnUnknownKey) {
+  // found by fuzz_scenario (test/fuzz/regressions/scenario/): the key's conversion threw
+  expectOneError(variant("phases:", "[1, 2]: 3\nphases:"), "3: (not a string)", "unknown key");
+  expectOneError(variant("waypoint_m: [0, 0, 1]", "waypoint_m: [0, 0, 1], {a: 1}: 2"),
+                 "4: phases[0].(not a string)", "unknown key");
+}
+
+TEST(ScenarioLoader, ADirectorySaysItIsADirectory) {
+  try {
+    loadScenario(kScenarios, kModels);
+    ADD_FAILURE() << "loaded";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.messages().size(), 1u);
+    EXPECT_EQ(e.messages()[0], kScenarios +
+                                   ":0: (file): is a directory, not a scenario file (allowed: a "
+                                   "YAML file)");
+  }
+}
+
+TEST(ScenarioLoader, HundredsOfErrorsShowTheFirstTwentyAndHowManyMore) {
+  const auto errors = errorsOf(phaseList(300, "{name: p, duration_s: -1, waypoint_m: [0, 0, 1]}"));
+  ASSERT_EQ(errors.size(), 21u);
+  EXPECT_EQ(errors[0].rfind("s.yaml:4: phases[0].duration_s: -1 is out of range", 0), 0u)
+      << errors[0];
+  EXPECT_EQ(errors[19].rfind("s.yaml:23: phases[19].duration_s", 0), 0u) << errors[19];
+  EXPECT_EQ(errors[20], "... and 280 more errors");
+  try {
+    parseScenario(phaseList(21, "{name: p, duration_s: -1, waypoint_m: [0, 0, 1]}"), "s.yaml",
+                  kScenarios, kModels);
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.messages().back(), "... and 1 more error");
+    EXPECT_EQ(std::count(e.what(), e.what() + std::strlen(e.what()), '\n'), 20);
+  }
 }
 
 }  // namespace

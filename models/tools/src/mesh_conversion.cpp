@@ -29,9 +29,16 @@ bool meshFormatSupported(const std::string& extension) {
 }
 
 MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& scale,
-                           const std::string& destination) {
+                           const std::string& destination, const MeshLimits& limits) {
   if ((scale.array() == 0.0).any() || !scale.allFinite()) {
     throw InvalidModelError(source + ": mesh scale must be non-zero and finite");
+  }
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(source, ec);
+  if (!ec && bytes > limits.max_file_bytes) {
+    throw InvalidModelError(source + ": mesh file of " + std::to_string(bytes) +
+                            " bytes (allowed: at most " + std::to_string(limits.max_file_bytes) +
+                            " bytes)");
   }
   Assimp::Importer importer;
   // URDF meshes are z-up whatever a COLLADA file declares; its <unit> still converts to metres
@@ -39,15 +46,48 @@ MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& sca
   // keep triangles only: points and lines have no surface to render
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                         aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
-                         aiProcess_SortByPType | aiProcess_FindDegenerates;
-  const aiScene* scene = importer.ReadFile(source, flags);
-  if (!scene || !scene->mRootNode) {
+  auto require = [&](const aiScene* s) {
+    if (s && s->mRootNode) return s;
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');
     throw InvalidModelError(source + ": cannot read the mesh: " + why);
+  };
+  // the import alone first (validated: indices within the vertices, no empty face), then the
+  // limits, then the post-processing on what passed
+  const aiScene* scene = require(importer.ReadFile(source, aiProcess_ValidateDataStructure));
+  std::size_t vertices = 0, faces = 0;
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+    vertices += scene->mMeshes[k]->mNumVertices;
+    faces += scene->mMeshes[k]->mNumFaces;
   }
+  if (vertices > limits.max_vertices) {
+    throw InvalidModelError(source + ": mesh of " + std::to_string(vertices) +
+                            " vertices (allowed: at most " + std::to_string(limits.max_vertices) +
+                            " vertices)");
+  }
+  if (faces > limits.max_triangles) {
+    throw InvalidModelError(source + ": mesh of " + std::to_string(faces) +
+                            " faces (allowed: at most " + std::to_string(limits.max_triangles) +
+                            " triangles)");
+  }
+  // assimp 5.2.5's triangulation asserts, aborting the process, when a mesh declares polygons
+  // it does not have, as its PLY importer does for some malformed files (found by fuzz_mesh,
+  // test/fuzz/regressions/mesh/): the types are set from the faces themselves. The scene is
+  // the importer's own, writable until post-processing.
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+    aiMesh& mesh = *scene->mMeshes[k];
+    mesh.mPrimitiveTypes = 0;
+    for (unsigned i = 0; i < mesh.mNumFaces; ++i) {
+      const unsigned n = mesh.mFaces[i].mNumIndices;
+      mesh.mPrimitiveTypes |= n == 1   ? aiPrimitiveType_POINT
+                              : n == 2 ? aiPrimitiveType_LINE
+                              : n == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+    }
+  }
+  scene = require(importer.ApplyPostProcessing(
+      aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
+      aiProcess_GenNormals | aiProcess_SortByPType | aiProcess_FindDegenerates));
 
   // every mesh of the scene, already in the root frame, into one OBJ
   std::string v, vn, f;

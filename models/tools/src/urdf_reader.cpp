@@ -38,6 +38,26 @@ std::string oneLine(std::string s) {
   return s;
 }
 
+// what readUrdf accepts (README, "Input limits"); the vehicle has 13 links and 12 joints
+constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
+constexpr int kMaxUrdfLinks = 1000;
+constexpr int kMaxUrdfJoints = 1000;
+
+// throws when the <robot> element has more than `limit` children named `element`
+void checkCount(const TiXmlElement& robot, const char* element, int limit, const char* what,
+                const std::string& name) {
+  int count = 0;
+  for (const TiXmlElement* e = robot.FirstChildElement(element); e;
+       e = e->NextSiblingElement(element)) {
+    ++count;
+  }
+  if (count > limit) {
+    throw InvalidModelError(name + ": " + std::to_string(count) + " <" + element +
+                            "> elements (allowed: at most " + std::to_string(limit) + " " + what +
+                            ")");
+  }
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::string& name) {
@@ -51,6 +71,8 @@ urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::
   if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
     throw InvalidModelError(name + ": not a URDF (the root element must be <robot>)");
   }
+  checkCount(*doc.RootElement(), "link", kMaxUrdfLinks, "links", name);
+  checkCount(*doc.RootElement(), "joint", kMaxUrdfJoints, "joints", name);
   CapturingHandler handler;
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -76,6 +98,11 @@ urdf::ModelInterfaceSharedPtr readUrdf(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InvalidModelError(path + ": no such file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxUrdfFileBytes) {
+    throw InvalidModelError(path + ": " + std::to_string(bytes) + " bytes (allowed: at most " +
+                            std::to_string(kMaxUrdfFileBytes) + " bytes)");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidModelError(path + ": cannot read the file");

@@ -6,9 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "../yaml_diagnostics.hpp"
 #include "aerobull/scenarios/outputs.hpp"
@@ -21,6 +19,9 @@ namespace fs = std::filesystem;
 
 // a range of more values than this is a typo (a step in the wrong unit), not a sweep
 constexpr std::size_t kMaxRangeValues = 100000;
+// points of one grid (product and list together; README, "Input limits"): each is a run of
+// minutes of sim time, and expanding the grid checks each one as a whole scenario up front
+constexpr std::size_t kMaxGridPoints = 10000;
 // generated range values are rounded to this many decimals, so that 0.1 + 2 x 0.1 reads 0.3
 constexpr double kRangeQuantum = 1e-9;
 
@@ -402,8 +403,9 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
     }
   };
   auto specOf = [&](const YAML::Node& key, const std::string& field) -> const ParameterSpec* {
-    const ParameterSpec* spec = findSpec(key.as<std::string>());
-    if (!spec && key.as<std::string>() == "KI_Nm_s") {
+    const std::string key_text = YamlDiagnostics::keyText(key);
+    const ParameterSpec* spec = findSpec(key_text);
+    if (!spec && key_text == "KI_Nm_s") {
       r.error(key, field, "renamed to KI_Nm_per_rad (the integral gain is N m per rad of e_I)", "");
     } else if (!spec) {
       r.error(key, field, "unknown parameter", YamlDiagnostics::joinList(sweepParameterNames()));
@@ -422,11 +424,21 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   if (params.IsDefined() && !params.IsMap()) {
     r.error(params, "parameters", "expected a mapping of parameter: values", "");
   }
+  std::size_t product_points = 1;  // of the axes so far
+  const std::string points_allowed = "at most " + std::to_string(kMaxGridPoints) + " points";
   for (const auto& kv : params.IsMap() ? params : YAML::Node()) {
-    const std::string field = "parameters." + kv.first.as<std::string>();
+    const std::string field = "parameters." + YamlDiagnostics::keyText(kv.first);
     const ParameterSpec* spec = specOf(kv.first, field);
     if (!spec) continue;
     std::vector<Value> vs = r.values(kv.second, field, spec->kind);
+    if (vs.size() > kMaxGridPoints / product_points) {
+      r.error(kv.second, field,
+              std::to_string(vs.size()) + " values make the product over " +
+                  std::to_string(kMaxGridPoints) + " points",
+              points_allowed);
+      continue;
+    }
+    if (!vs.empty()) product_points *= vs.size();
     for (std::size_t i = 0; i < vs.size(); ++i) {
       check(*spec, vs[i], vs.size() > 1 ? field + "[" + std::to_string(i) + "]" : field);
     }
@@ -457,7 +469,15 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
   if (list.IsDefined() && !list.IsSequence()) {
     r.error(list, "points", "must be a list of {parameter: value} mappings", "");
   }
-  for (std::size_t i = 0; list.IsSequence() && i < list.size(); ++i) {
+  const bool too_many =
+      list.IsSequence() && list.size() > kMaxGridPoints - (axes.empty() ? 0 : product_points);
+  if (too_many) {
+    r.error(list, "points",
+            std::to_string(list.size()) + " points" +
+                (axes.empty() ? "" : " and " + std::to_string(product_points) + " of parameters"),
+            points_allowed);
+  }
+  for (std::size_t i = 0; !too_many && list.IsSequence() && i < list.size(); ++i) {
     const std::string path = "points[" + std::to_string(i) + "]";
     if (!list[i].IsMap()) {
       r.error(list[i], path, "expected a mapping of parameter: value", "");
@@ -465,7 +485,7 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
     }
     std::vector<Assignment> as;
     for (const auto& kv : list[i]) {
-      const std::string field = path + "." + kv.first.as<std::string>();
+      const std::string field = path + "." + YamlDiagnostics::keyText(kv.first);
       const ParameterSpec* spec = specOf(kv.first, field);
       if (!spec) continue;
       if (auto v = r.scalar(kv.second, field, spec->kind)) {
@@ -521,12 +541,8 @@ Grid parseGrid(const std::string& yaml_text, const std::string& name, const std:
 
 Grid loadGrid(const std::string& path, const std::string& scenarios_dir,
               const std::string& models_dir) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ":0: (file): cannot open the grid file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseGrid(text.str(), path, fs::path(path).parent_path().string(), scenarios_dir,
-                   models_dir);
+  return parseGrid(readYamlFile(path, "grid"), path, fs::path(path).parent_path().string(),
+                   scenarios_dir, models_dir);
 }
 
 }  // namespace aerobull::scenarios::sweep

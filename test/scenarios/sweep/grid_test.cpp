@@ -133,5 +133,34 @@ TEST(Grid, StructuralMistakesAreNamed) {
   EXPECT_NE(e[0].find("the grid has no points"), std::string::npos) << e[0];
 }
 
+TEST(Grid, MoreThanTenThousandPointsAreRefusedBeforeAnyIsChecked) {
+  // 200 x 100 values: the second axis takes the product over the limit
+  auto e = errorsOf(
+      "name: b\nbase: tiny_base.yaml\nparameters:\n"
+      "  delta_p_m: {from: 0.2, to: 1.4, count: 200}\n"
+      "  l_m: {from: 0, to: 0.1, count: 100}\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0],
+            "g.yaml:5: parameters.l_m: 100 values make the product over 10000 points (allowed: "
+            "at most 10000 points)");
+  std::string list = "name: b\nbase: tiny_base.yaml\nparameters: {l_m: [0, 0.1]}\npoints:\n";
+  for (int i = 0; i < 9999; ++i) list += "  - {seed: 1}\n";
+  e = errorsOf(list);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0],
+            "g.yaml:5: points: 9999 points and 2 of parameters (allowed: at most 10000 points)");
+}
+
+TEST(Grid, ADirectorySaysItIsADirectory) {
+  try {
+    loadGrid(kData, kScenarios, kModels);
+    ADD_FAILURE() << "loaded";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.messages().size(), 1u);
+    EXPECT_EQ(e.messages()[0],
+              kData + ":0: (file): is a directory, not a grid file (allowed: a YAML file)");
+  }
+}
+
 }  // namespace
 }  // namespace aerobull::scenarios::sweep

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,16 @@ struct MeshStats {
   Eigen::Vector3d max_m = Eigen::Vector3d::Zero();
 };
 
+/// What convertMeshToObj accepts (README, "Input limits"); beyond them a mesh is refused with one
+/// line naming the file, the count and the limit. The defaults hold any part of a vehicle (the
+/// shipped meshes: < 100 KB, < 2000 vertices); a CAD export bigger than this wants decimating
+/// before MuJoCo loads it anyway. Tests pass smaller ones.
+struct MeshLimits {
+  std::uintmax_t max_file_bytes = std::uintmax_t{64} << 20;  ///< 64 MiB, checked before reading
+  std::size_t max_vertices = 1000000;                        ///< after assimp's import
+  std::size_t max_triangles = 2000000;
+};
+
 /// True when assimp can read files with this extension (".dae", ".stl", ...; any case).
 bool meshFormatSupported(const std::string& extension);
 
@@ -24,10 +36,11 @@ bool meshFormatSupported(const std::string& extension);
 /// normals by its inverse, renormalised) and writes `destination` as OBJ (v, vn, f i//i).
 /// The OBJ's first line names the source by its file name only, so a mesh converts to the same
 /// bytes wherever it lies. A COLLADA file's <unit> is applied; its <up_axis> is not (URDF meshes
-/// are z-up). Throws InvalidModelError naming `source` when it cannot be read, has no triangles, or
-/// the scale is not positive; std::runtime_error when `destination` cannot be written.
+/// are z-up). Throws InvalidModelError naming `source` when it cannot be read, has no triangles,
+/// exceeds `limits`, or the scale is not positive; std::runtime_error when `destination` cannot
+/// be written.
 MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& scale,
-                           const std::string& destination);
+                           const std::string& destination, const MeshLimits& limits = {});
 
 struct FolderConversion {
   std::string source, destination;

@@ -24,7 +24,9 @@ function(aerobull_add_fuzz_target name)
     endforeach()
     add_test(NAME ${target} COMMAND ${target} ${seeds}
              ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-    set_tests_properties(${target} PROPERTIES LABELS fast TIMEOUT 120)
+    # assimp's leaks on malformed meshes are suppressed (lsan_suppressions.txt says why)
+    set_tests_properties(${target} PROPERTIES LABELS fast TIMEOUT 120 ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
   endif()
   target_link_libraries(${target} PRIVATE ${F_LIBS} aerobull_warnings)
   target_compile_definitions(${target} PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -20,6 +20,31 @@
 
 namespace aerobull::model_tools {
 
+namespace {
+
+// Sets each mesh's primitive types from its faces; a face without a corner (a malformed PLY's
+// face list reads as such) is refused. The scene is the importer's own, writable until the next
+// post-processing call.
+void setPrimitiveTypesFromFaces(const aiScene& scene, const std::string& source) {
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    aiMesh& mesh = *scene.mMeshes[k];
+    mesh.mPrimitiveTypes = 0;
+    for (unsigned i = 0; i < mesh.mNumFaces; ++i) {
+      const unsigned n = mesh.mFaces[i].mNumIndices;
+      if (n == 0) {
+        throw InvalidModelError(source + ": cannot read the mesh: face " + std::to_string(i) +
+                                " has no vertices (allowed: 1 or more)");
+      }
+      mesh.mPrimitiveTypes |= n == 1   ? aiPrimitiveType_POINT
+                              : n == 2 ? aiPrimitiveType_LINE
+                              : n == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+    }
+  }
+}
+
+}  // namespace
+
 bool meshFormatSupported(const std::string& extension) {
   std::string ext = extension;
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -71,23 +96,14 @@ MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& sca
                             " triangles)");
   }
   // assimp 5.2.5's triangulation asserts, aborting the process, when a mesh declares polygons
-  // it does not have, as its PLY importer does for some malformed files (found by fuzz_mesh,
-  // test/fuzz/regressions/mesh/): the types are set from the faces themselves. The scene is
-  // the importer's own, writable until post-processing.
-  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
-    aiMesh& mesh = *scene->mMeshes[k];
-    mesh.mPrimitiveTypes = 0;
-    for (unsigned i = 0; i < mesh.mNumFaces; ++i) {
-      const unsigned n = mesh.mFaces[i].mNumIndices;
-      mesh.mPrimitiveTypes |= n == 1   ? aiPrimitiveType_POINT
-                              : n == 2 ? aiPrimitiveType_LINE
-                              : n == 3 ? aiPrimitiveType_TRIANGLE
-                                       : aiPrimitiveType_POLYGON;
-    }
-  }
-  scene = require(importer.ApplyPostProcessing(
-      aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
-      aiProcess_GenNormals | aiProcess_SortByPType | aiProcess_FindDegenerates));
+  // it does not have, as after its degenerate-face step on faces left without a corner (found
+  // by fuzz_mesh on malformed PLY files, test/fuzz/regressions/mesh/). So the post-processing
+  // runs in two calls, in assimp's own step order, and the faces are checked in between.
+  require(importer.ApplyPostProcessing(aiProcess_FindDegenerates | aiProcess_PreTransformVertices));
+  setPrimitiveTypesFromFaces(*importer.GetScene(), source);
+  scene =
+      require(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_GenNormals));
 
   // every mesh of the scene, already in the root frame, into one OBJ
   std::string v, vn, f;

@@ -301,10 +301,15 @@ void readPhases(Reader& r, const YAML::Node& n, Scenario& s) {
 
 std::string resolveScene(const std::string& scene, const std::string& base_dir,
                          const std::string& models_dir) {
+  // error-code forms: a name the system refuses (too long, a loop of links) is "no such file",
+  // not a filesystem_error out of the loader
   const fs::path p(scene);
-  if (p.is_absolute()) return fs::exists(p) ? p.string() : "";
+  std::error_code ec;
+  if (p.is_absolute()) return fs::exists(p, ec) ? p.string() : "";
   for (const fs::path& dir : {fs::path(base_dir), fs::path(models_dir)}) {
-    if (!dir.empty() && fs::exists(dir / p)) return fs::weakly_canonical(dir / p).string();
+    if (dir.empty() || !fs::exists(dir / p, ec)) continue;
+    const fs::path canonical = fs::weakly_canonical(dir / p, ec);
+    if (!ec) return canonical.string();
   }
   return "";
 }

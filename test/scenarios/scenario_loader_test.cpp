@@ -199,6 +199,12 @@ TEST(ScenarioLoader, AKeyThatIsNotAStringIsAnUnknownKey) {
                  "4: phases[0].(not a string)", "unknown key");
 }
 
+TEST(ScenarioLoader, ASceneNameTheSystemRefusesIsNoSuchFile) {
+  // a file name over 255 bytes: the existence check threw filesystem_error
+  expectOneError(variant("scenes/pushing.xml", std::string(300, 'x')), "2: scene",
+                 "no such file: xxx");
+}
+
 TEST(ScenarioLoader, ADirectorySaysItIsADirectory) {
   try {
     loadScenario(kScenarios, kModels);

@@ -255,11 +255,13 @@ struct Assignment {
 
 std::string resolveBase(const std::string& base, const std::string& base_dir,
                         const std::string& scenarios_dir) {
+  // error-code forms, as the scenario loader's scene: a name the system refuses is not found
   const fs::path p(base);
-  if (p.is_absolute()) return fs::exists(p) ? p.string() : "";
-  if (fs::exists(fs::path(base_dir) / p)) return (fs::path(base_dir) / p).string();
+  std::error_code ec;
+  if (p.is_absolute()) return fs::exists(p, ec) ? p.string() : "";
+  if (fs::exists(fs::path(base_dir) / p, ec)) return (fs::path(base_dir) / p).string();
   const fs::path shipped = fs::path(scenarios_dir) / (base + ".yaml");
-  return fs::exists(shipped) ? shipped.string() : "";
+  return fs::exists(shipped, ec) ? shipped.string() : "";
 }
 
 // "NAME:LINE: field: what" -> "what" (the grid names its own file, line and field)

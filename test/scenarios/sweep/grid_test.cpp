@@ -151,6 +151,12 @@ TEST(Grid, MoreThanTenThousandPointsAreRefusedBeforeAnyIsChecked) {
             "g.yaml:5: points: 9999 points and 2 of parameters (allowed: at most 10000 points)");
 }
 
+TEST(Grid, ABaseNameTheSystemRefusesIsNoSuchScenario) {
+  const auto e = errorsOf("name: b\nbase: " + std::string(300, 'x') + "\npoints: [{l_m: 0}]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("g.yaml:2: base: no such scenario: xxx"), std::string::npos) << e[0];
+}
+
 TEST(Grid, ADirectorySaysItIsADirectory) {
   try {
     loadGrid(kData, kScenarios, kModels);

@@ -108,6 +108,20 @@ TEST(InputLimits, MeshVertexAndFaceCountsAreBounded) {
   EXPECT_EQ(MeshLimits{}.max_triangles, 2000000u);
 }
 
+TEST(InputLimits, APlyHeaderIsCheckedBeforeAssimpReadsIt) {
+  // assimp's PLY reader hung on a header without its element lines (fuzz_mesh)
+  ScratchDir dir;
+  const std::string mesh = dir.path() + "/bad.ply";
+  std::ofstream(mesh) << "ply\nformat ascii 1.0\n0 0 0\n1 0 0\n";
+  EXPECT_EQ(messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); }),
+            mesh +
+                ":3: not a PLY header line (allowed: format, comment, obj_info, element, "
+                "property, end_header)");
+  std::ofstream(mesh) << "ply\nformat ascii 1.0\n";
+  EXPECT_EQ(messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); }),
+            mesh + ": the PLY header has no end_header (allowed: at most 10000 header lines)");
+}
+
 TEST(InputLimits, UrdfLinksAndJointsAreBounded) {
   auto robot = [](int links, int joints) {
     std::string xml = "<robot name=\"r\">\n";

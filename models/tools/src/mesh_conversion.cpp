@@ -43,6 +43,37 @@ void setPrimitiveTypesFromFaces(const aiScene& scene, const std::string& source)
   }
 }
 
+// assimp 5.2.5's PLY reader never returns on some malformed headers (found by fuzz_mesh: a
+// header whose element lines were lost, test/fuzz/regressions/mesh/), so a .ply file's header
+// is checked first: "ply", then only the header keywords up to end_header.
+void checkPlyHeader(const std::string& source) {
+  std::string ext = std::filesystem::path(source).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".ply") return;
+  std::ifstream in(source, std::ios::binary);
+  std::string line;
+  constexpr int kMaxHeaderLines = 10000;
+  for (int n = 1; n <= kMaxHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string keyword = line.substr(0, line.find(' '));
+    if (n == 1 ? keyword == "ply"
+               : keyword == "format" || keyword == "comment" || keyword == "obj_info" ||
+                     keyword == "element" || keyword == "property") {
+      continue;
+    }
+    if (n > 1 && keyword == "end_header") return;
+    throw InvalidModelError(source + ":" + std::to_string(n) +
+                            ": not a PLY header line (allowed: " +
+                            (n == 1 ? "ply"
+                                    : "format, comment, obj_info, element, property, "
+                                      "end_header") +
+                            ")");
+  }
+  throw InvalidModelError(source + ": the PLY header has no end_header (allowed: at most " +
+                          std::to_string(kMaxHeaderLines) + " header lines)");
+}
+
 }  // namespace
 
 bool meshFormatSupported(const std::string& extension) {
@@ -65,6 +96,7 @@ MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& sca
                             " bytes (allowed: at most " + std::to_string(limits.max_file_bytes) +
                             " bytes)");
   }
+  checkPlyHeader(source);
   Assimp::Importer importer;
   // URDF meshes are z-up whatever a COLLADA file declares; its <unit> still converts to metres
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

@@ -10,16 +10,21 @@
 namespace aerobull::hw {
 namespace {
 
+// under a sanitizer the lock is skipped and said so rather than reported as held (realtime.hpp)
 #if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUnderAddressSanitizer = true;
+constexpr const char* kSanitizer = "AddressSanitizer";
+#elif defined(__SANITIZE_THREAD__)
+constexpr const char* kSanitizer = "ThreadSanitizer";
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr bool kUnderAddressSanitizer = true;
+constexpr const char* kSanitizer = "AddressSanitizer";
+#elif __has_feature(thread_sanitizer)
+constexpr const char* kSanitizer = "ThreadSanitizer";
 #else
-constexpr bool kUnderAddressSanitizer = false;
+constexpr const char* kSanitizer = nullptr;
 #endif
 #else
-constexpr bool kUnderAddressSanitizer = false;
+constexpr const char* kSanitizer = nullptr;
 #endif
 
 void append(std::string& text, const std::string& part) {
@@ -32,8 +37,8 @@ void append(std::string& text, const std::string& part) {
 RealtimeScope::RealtimeScope(const RealtimeParams& params) {
   std::string refused;
   if (params.lock_memory) {
-    if (kUnderAddressSanitizer) {
-      append(refused, "mlockall skipped under AddressSanitizer");
+    if (kSanitizer) {
+      append(refused, std::string("mlockall skipped under ") + kSanitizer);
     } else if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       status_.memory_locked = true;
     } else {

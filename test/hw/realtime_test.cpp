@@ -97,9 +97,10 @@ class RealtimeScopeTest : public ::testing::Test {
 
 TEST_F(RealtimeScopeTest, WarnsOnOneLineAndFallsBackWhenNotPermitted) {
   // the one stderr line names both refusals and the consequence (mlockall is skipped rather
-  // than refused under AddressSanitizer, see realtime.hpp)
+  // than refused under AddressSanitizer or ThreadSanitizer, see realtime.cpp)
   const std::string warning =
-      "aerobull hw: mlockall (refused \\([^)]*\\)|skipped under AddressSanitizer); SCHED_FIFO "
+      "aerobull hw: mlockall (refused \\([^)]*\\)|skipped under (Address|Thread)Sanitizer); "
+      "SCHED_FIFO "
       "priority " +
       std::to_string(RealtimeParams{}.fifo_priority) +
       " refused \\([^)]*\\); running at normal priority, expect more jitter than on the vehicle";

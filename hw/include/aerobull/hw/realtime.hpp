@@ -16,7 +16,8 @@ struct RealtimeParams {
   /// the loop preempts them, below the kernel's own top-priority watchdog threads (99).
   int fifo_priority = 80;
   /// mlockall(MCL_CURRENT | MCL_FUTURE): no page fault can stall a cycle. Skipped (with a
-  /// warning) under AddressSanitizer, whose terabytes of shadow mappings cannot be locked.
+  /// warning) under AddressSanitizer and ThreadSanitizer, whose terabytes of shadow mappings
+  /// cannot be locked (their runtimes make mlockall a no-op that reports success).
   bool lock_memory = true;
 };
 

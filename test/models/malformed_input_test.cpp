@@ -109,17 +109,28 @@ TEST(InputLimits, MeshVertexAndFaceCountsAreBounded) {
 }
 
 TEST(InputLimits, APlyHeaderIsCheckedBeforeAssimpReadsIt) {
-  // assimp's PLY reader hung on a header without its element lines (fuzz_mesh)
+  // assimp's PLY reader hung on a header without its element lines, and freed memory it had
+  // not allocated on an element without its count (fuzz_mesh)
   ScratchDir dir;
   const std::string mesh = dir.path() + "/bad.ply";
-  std::ofstream(mesh) << "ply\nformat ascii 1.0\n0 0 0\n1 0 0\n";
-  EXPECT_EQ(messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); }),
+  auto messageFor = [&](const std::string& text) {
+    std::ofstream(mesh) << text;
+    return messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); });
+  };
+  const std::string body =
+      "(allowed: comment, obj_info, element NAME COUNT, property TYPE NAME, "
+      "property list TYPE TYPE NAME, end_header)";
+  EXPECT_EQ(messageFor("ply\nformat ascii 1.0\n0 0 0\n"),
+            mesh + ":3: not a PLY header line: \"0 0 0\" " + body);
+  EXPECT_EQ(messageFor("ply\nformat ascii 1.0\nelement face\nend_header\n"),
+            mesh + ":3: not a PLY header line: \"element face\" " + body);
+  EXPECT_EQ(messageFor("ply\nformat ascii 2.0\n"),
             mesh +
-                ":3: not a PLY header line (allowed: format, comment, obj_info, element, "
-                "property, end_header)");
-  std::ofstream(mesh) << "ply\nformat ascii 1.0\n";
-  EXPECT_EQ(messageOf([&] { convertMeshToObj(mesh, Eigen::Vector3d::Ones(), dir.path() + "/o"); }),
+                ":2: not a PLY header line: \"format ascii 2.0\" (allowed: format "
+                "ascii|binary_little_endian|binary_big_endian 1.0)");
+  EXPECT_EQ(messageFor("ply\nformat ascii 1.0\nelement vertex 1\n"),
             mesh + ": the PLY header has no end_header (allowed: at most 10000 header lines)");
+  EXPECT_FALSE(fs::exists(dir.path() + "/o"));
 }
 
 TEST(InputLimits, UrdfLinksAndJointsAreBounded) {

@@ -100,9 +100,9 @@ class YamlDiagnostics {
   }
 
   /// A mapping key as text. YAML allows lists, mappings and null as keys, which no reader
-  /// knows: they read as "(not a string)", an unknown key, instead of a conversion exception.
+  /// knows: they read as "(non-string)", an unknown key, instead of a conversion exception.
   static std::string keyText(const YAML::Node& key) {
-    return key.IsScalar() ? key.Scalar() : "(not a string)";
+    return key.IsScalar() ? key.Scalar() : "(non-string)";
   }
 
   /// "a, b, c": the lists of allowed names in the messages.

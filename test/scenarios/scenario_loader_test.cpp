@@ -194,9 +194,9 @@ TEST(ScenarioLoader, MoreThanAThousandPaperPointsAreRefused) {
 
 TEST(ScenarioLoader, AKeyThatIsNotAStringIsAnUnknownKey) {
   // found by fuzz_scenario (test/fuzz/regressions/scenario/): the key's conversion threw
-  expectOneError(variant("phases:", "[1, 2]: 3\nphases:"), "3: (not a string)", "unknown key");
+  expectOneError(variant("phases:", "[1, 2]: 3\nphases:"), "3: (non-string)", "unknown key");
   expectOneError(variant("waypoint_m: [0, 0, 1]", "waypoint_m: [0, 0, 1], {a: 1}: 2"),
-                 "4: phases[0].(not a string)", "unknown key");
+                 "4: phases[0].(non-string)", "unknown key");
 }
 
 TEST(ScenarioLoader, ASceneNameTheSystemRefusesIsNoSuchFile) {

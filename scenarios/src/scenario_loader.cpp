@@ -36,7 +36,7 @@ constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
 // 0 is an undamped plunger; 1e4 N s/m is ~50 x critical for the 30 g plunger on 3000 N/m
 constexpr double kEeDampingMax_N_s_m = 1e4;
 // sizes of the lists (README, "Input limits"; the file's size and nesting are
-// yaml_diagnostics.hpp's): the shipped cases have 7 phases and 8 paper points
+// yaml_diagnostics.hpp's): the shipped cases have at most 7 phases and 5 paper points
 constexpr std::size_t kMaxPhases = 1000;
 constexpr std::size_t kMaxPaperPoints = 1000;
 

@@ -133,7 +133,7 @@ TEST(InputLimits, APlyHeaderIsCheckedBeforeAssimpReadsIt) {
   EXPECT_FALSE(fs::exists(dir.path() + "/o"));
 }
 
-TEST(InputLimits, UrdfLinksAndJointsAreBounded) {
+TEST(InputLimits, UrdfSizeLinksAndJointsAreBounded) {
   auto robot = [](int links, int joints) {
     std::string xml = "<robot name=\"r\">\n";
     for (int i = 0; i < links; ++i) xml += "<link name=\"l" + std::to_string(i) + "\"/>\n";
@@ -143,6 +143,12 @@ TEST(InputLimits, UrdfLinksAndJointsAreBounded) {
     }
     return xml + "</robot>\n";
   };
+  ScratchDir dir;
+  const std::string huge = dir.path() + "/huge.urdf";
+  std::ofstream(huge).close();
+  fs::resize_file(huge, (std::uintmax_t{16} << 20) + 1);  // sparse: nothing is written
+  EXPECT_EQ(messageOf([&] { readUrdf(huge); }),
+            huge + ": 16777217 bytes (allowed: at most 16777216 bytes)");
   EXPECT_NO_THROW(readUrdfString(robot(1000, 999), "r.urdf"));
   EXPECT_EQ(messageOf([&] { readUrdfString(robot(1001, 1000), "r.urdf"); }),
             "r.urdf: 1001 <link> elements (allowed: at most 1000 links)");

@@ -150,6 +150,13 @@ TEST(InputLimits, UrdfSizeLinksAndJointsAreBounded) {
   EXPECT_EQ(messageOf([&] { readUrdf(huge); }),
             huge + ": 16777217 bytes (allowed: at most 16777216 bytes)");
   EXPECT_NO_THROW(readUrdfString(robot(1000, 999), "r.urdf"));
+  // a '%' reached urdfdom's printf as its format (fuzz_urdf)
+  EXPECT_EQ(messageOf([&] {
+              readUrdfString("<robot name=\"r\">\n<material name=\"carbo%n\"/>\n</robot>\n",
+                             "r.urdf");
+            }),
+            "r.urdf:2: <material> attribute name contains '%' (allowed: no '%'; urdfdom would "
+            "read it as a printf format)");
   EXPECT_EQ(messageOf([&] { readUrdfString(robot(1001, 1000), "r.urdf"); }),
             "r.urdf: 1001 <link> elements (allowed: at most 1000 links)");
   EXPECT_EQ(messageOf([&] { readUrdfString(robot(1000, 1001), "r.urdf"); }),

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/model_tools/model_tool_error.hpp"
@@ -58,6 +59,28 @@ void checkCount(const TiXmlElement& robot, const char* element, int limit, const
   }
 }
 
+// urdfdom 3.0 passes some names it complains about to console_bridge as the printf format
+// itself: a '%' in an attribute ("carbo%n", found by fuzz_urdf) crashes or writes memory inside
+// urdfdom. So no attribute may hold one.
+void checkNoPercent(const TiXmlElement& robot, const std::string& name) {
+  std::vector<const TiXmlElement*> stack{&robot};
+  while (!stack.empty()) {
+    const TiXmlElement* e = stack.back();
+    stack.pop_back();
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (std::string(a->Value()).find('%') != std::string::npos) {
+        throw InvalidModelError(name + ":" + std::to_string(e->Row()) + ": <" + e->Value() +
+                                "> attribute " + a->Name() +
+                                " contains '%' (allowed: no '%'; urdfdom would read it as a "
+                                "printf format)");
+      }
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      stack.push_back(c);
+    }
+  }
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::string& name) {
@@ -73,6 +96,7 @@ urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::
   }
   checkCount(*doc.RootElement(), "link", kMaxUrdfLinks, "links", name);
   checkCount(*doc.RootElement(), "joint", kMaxUrdfJoints, "joints", name);
+  checkNoPercent(*doc.RootElement(), name);
   CapturingHandler handler;
   urdf::ModelInterfaceSharedPtr model;
   {

@@ -3,9 +3,7 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,15 +18,12 @@
 #include <string_view>
 #include <utility>
 
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/render/error.hpp"
-
-extern char** environ;  // NOLINT: POSIX global, passed on to ffmpeg unchanged
 
 namespace aerobull::render {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // How long finish() waits for ffmpeg to write the end of the file after its input closes. The
 // x264 lookahead holds at most a few dozen frames, encoded in well under a second here.
@@ -37,7 +32,6 @@ constexpr std::chrono::seconds kFinishTimeout{120};
 constexpr std::chrono::seconds kReapTimeout{2};
 // A push() waiting this long for a free buffer means ffmpeg stopped reading: fail, not hang.
 constexpr std::chrono::seconds kStallTimeout{60};
-constexpr std::chrono::milliseconds kReapPollInterval{5};
 
 // Pipe capacity asked for (Linux allows 1 MiB unprivileged); fewer, larger writes per frame.
 constexpr int kPipeCapacityBytes = 1 << 20;
@@ -62,39 +56,6 @@ std::string fpsText(double fps) {
   return text;
 }
 
-// waits up to `timeout` for the child to exit; true and its status when it did
-bool waitForChild(pid_t pid, std::chrono::milliseconds timeout, int* status) {
-  const auto deadline = Clock::now() + timeout;
-  while (true) {
-    const pid_t r = ::waitpid(pid, status, WNOHANG);
-    if (r == pid) {
-      return true;
-    }
-    if (r < 0 && errno != EINTR) {
-      // ECHILD: the process ignores SIGCHLD, so the kernel reaped ffmpeg and its status is
-      // gone; it has exited, and a broken file would have shown up as EPIPE before
-      *status = 0;
-      return true;
-    }
-    if (Clock::now() >= deadline) {
-      return false;
-    }
-    std::this_thread::sleep_for(kReapPollInterval);
-  }
-}
-
-std::string describeStatus(int status) {
-  if (WIFEXITED(status)) {
-    return "exited with status " + std::to_string(WEXITSTATUS(status));
-  }
-  if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    const char* name = ::strsignal(sig);
-    return "was killed by signal " + std::to_string(sig) + " (" + (name ? name : "?") + ")";
-  }
-  return "ended with wait status " + std::to_string(status);
-}
-
 }  // namespace
 
 VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(settings)) {
@@ -115,6 +76,9 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
   }
   if (settings_.queue_frames < 1) {
     throw RenderError("video " + out + ": queue_frames must be >= 1");
+  }
+  if (settings_.threads < 0) {
+    throw RenderError("video " + out + ": threads must be >= 0 (0: x264 chooses)");
   }
   frame_bytes_ = Image::bytesFor(settings_.width, settings_.height);
 
@@ -155,14 +119,6 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
     }
     ::unlink(log_template.c_str());
 
-    // frames travel over a pipe; both ends close-on-exec so no other child inherits them
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) {
-      throw RenderError("video " + out + ": cannot create a pipe to ffmpeg: " + errnoText(errno));
-    }
-    pipe_fd_ = fds[1];
-    ::fcntl(pipe_fd_, F_SETPIPE_SZ, kPipeCapacityBytes);  // best effort: the default works too
-
     // raw rgb24 frames in, H.264 yuv420p MP4 out
     arguments_ = {settings_.ffmpeg_program,
                   "-hide_banner",
@@ -179,72 +135,36 @@ VideoEncoder::VideoEncoder(EncoderSettings settings) : settings_(std::move(setti
                   fpsText(settings_.fps),
                   "-i",
                   "pipe:0",
-                  "-an",
-                  "-c:v",
-                  "libx264",
-                  "-preset",
-                  settings_.preset,
-                  "-crf",
-                  std::to_string(settings_.crf),
-                  "-pix_fmt",
-                  "yuv420p",
-                  "-movflags",
-                  "+faststart",
-                  "-f",
-                  "mp4",
-                  temp_path_};
-    std::vector<char*> argv;
-    argv.reserve(arguments_.size() + 1);
-    for (std::string& a : arguments_) {
-      argv.push_back(a.data());
+                  "-an"};
+    if (settings_.bottom_up) {
+      arguments_.insert(arguments_.end(), {"-vf", "vflip"});
     }
-    argv.push_back(nullptr);
+    arguments_.insert(arguments_.end(),
+                      {"-c:v", "libx264", "-preset", settings_.preset, "-crf",
+                       std::to_string(settings_.crf), "-threads", std::to_string(settings_.threads),
+                       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_path_});
 
-    // child: stdin from the pipe, stdout+stderr to the log, nothing else inherited, default
-    // signal handling whatever this process has set up
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd_, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd_, STDERR_FILENO);
-#if defined(__GLIBC__)
-#if __GLIBC_PREREQ(2, 34)
-    posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
-#endif
-#endif
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t no_signals;
-    sigemptyset(&no_signals);
-    posix_spawnattr_setsigmask(&attr, &no_signals);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-
-    const int spawn_error = ::posix_spawnp(&pid_, settings_.ffmpeg_program.c_str(), &actions, &attr,
-                                           argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    ::close(fds[0]);  // only ffmpeg reads: its exit must turn our writes into EPIPE
-    if (spawn_error != 0) {
-      pid_ = -1;
-      if (spawn_error == ENOENT) {
-        const char* path = std::getenv("PATH");
-        throw RenderError(
-            settings_.ffmpeg_program + ": not found on PATH (" +
-            (path != nullptr ? path : "unset") + ")" +
-            (settings_.ffmpeg_program == "ffmpeg" ? "; install the Debian package ffmpeg" : ""));
-      }
-      throw RenderError(settings_.ffmpeg_program + ": cannot start: " + errnoText(spawn_error));
+    // frames over a pipe into its stdin, stdout+stderr to the log
+    process::Redirects redirects;
+    redirects.stdin_pipe = true;
+    redirects.output_fd = log_fd_;
+    try {
+      child_ = std::make_unique<process::ChildProcess>(arguments_, redirects);
+    } catch (const process::ProcessError& e) {
+      throw RenderError(std::string(e.what()) +
+                        (e.notFound() && settings_.ffmpeg_program == "ffmpeg"
+                             ? "; install the Debian package ffmpeg"
+                             : ""));
     }
+    pipe_fd_ = child_->stdinFd();
+    ::fcntl(pipe_fd_, F_SETPIPE_SZ, kPipeCapacityBytes);  // best effort: the default works too
 
     // the bounded queue: every buffer starts free
     const auto n = static_cast<std::size_t>(settings_.queue_frames);
     buffers_.assign(n, std::vector<std::uint8_t>(frame_bytes_));
     free_ring_.resize(n);
     ready_ring_.resize(n);
+    copies_.assign(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
       free_ring_[i] = static_cast<int>(i);
     }
@@ -284,41 +204,57 @@ void VideoEncoder::push(const Image& image) {
 }
 
 void VideoEncoder::push(const std::uint8_t* rgb, std::size_t size) {
-  if (finished_) {
-    throw RenderError("video " + settings_.output_path + ": push() after finish()");
-  }
   if (size != frame_bytes_) {
     throw RenderError("video " + settings_.output_path + ": frame has " + std::to_string(size) +
                       " bytes, expected " + std::to_string(frame_bytes_));
   }
+  std::uint8_t* buffer = acquire();
+  std::memcpy(buffer, rgb, size);  // the buffer is ours until submitted: no lock held
+  submit();
+}
+
+std::uint8_t* VideoEncoder::acquire() {
+  if (finished_) {
+    throw RenderError("video " + settings_.output_path + ": frame after finish()");
+  }
+  if (acquired_ >= 0) {
+    throw RenderError("video " + settings_.output_path +
+                      ": acquire() again before submit() of the last buffer");
+  }
 
   // take a free buffer, waiting while the writer catches up
-  int index = -1;
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const bool got =
-        buffer_free_.wait_for(lock, kStallTimeout, [this] { return free_count_ > 0 || failed_; });
-    if (!got) {
-      failWith("it has not read a frame for " + std::to_string(kStallTimeout.count()) + " s");
-    }
-    if (failed_) {
-      lock.unlock();
-      throwFailure();
-    }
-    index = free_ring_[free_head_];
-    free_head_ = (free_head_ + 1) % free_ring_.size();
-    --free_count_;
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool got =
+      buffer_free_.wait_for(lock, kStallTimeout, [this] { return free_count_ > 0 || failed_; });
+  if (!got) {
+    failWith("it has not read a frame for " + std::to_string(kStallTimeout.count()) + " s");
   }
+  if (failed_) {
+    lock.unlock();
+    throwFailure();
+  }
+  acquired_ = free_ring_[free_head_];
+  free_head_ = (free_head_ + 1) % free_ring_.size();
+  --free_count_;
+  return buffers_[static_cast<std::size_t>(acquired_)].data();
+}
 
-  // the buffer is ours until queued: copy without holding the lock
-  std::memcpy(buffers_[static_cast<std::size_t>(index)].data(), rgb, size);
+void VideoEncoder::submit(int copies) {
+  if (acquired_ < 0) {
+    throw RenderError("video " + settings_.output_path + ": submit() without acquire()");
+  }
+  if (copies < 1) {
+    throw RenderError("video " + settings_.output_path + ": a frame is submitted >= 1 times");
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    ready_ring_[(ready_head_ + ready_count_) % ready_ring_.size()] = index;
+    copies_[static_cast<std::size_t>(acquired_)] = copies;
+    ready_ring_[(ready_head_ + ready_count_) % ready_ring_.size()] = acquired_;
     ++ready_count_;
   }
+  acquired_ = -1;
   frame_ready_.notify_one();
-  ++frames_pushed_;
+  frames_pushed_ += copies;
 }
 
 void VideoEncoder::writerLoop() {
@@ -343,11 +279,16 @@ void VideoEncoder::writerLoop() {
       --ready_count_;
     }
 
-    // send it whole; pipes take partial writes
-    const std::uint8_t* data = buffers_[static_cast<std::size_t>(index)].data();
-    std::size_t left = frame_bytes_;
+    // send it whole, as many times as it stands for; pipes take partial writes
+    const std::uint8_t* frame = buffers_[static_cast<std::size_t>(index)].data();
+    const std::size_t total =
+        frame_bytes_ * static_cast<std::size_t>(copies_[static_cast<std::size_t>(index)]);
+    std::size_t sent = 0;
     int error = 0;
-    while (left > 0) {
+    while (sent < total) {
+      const std::size_t offset = sent % frame_bytes_;
+      const std::uint8_t* data = frame + offset;
+      const std::size_t left = frame_bytes_ - offset;
       const ssize_t n = ::write(pipe_fd_, data, left);
       if (n < 0) {
         if (errno == EINTR) {
@@ -356,8 +297,7 @@ void VideoEncoder::writerLoop() {
         error = errno;
         break;
       }
-      data += n;
-      left -= static_cast<std::size_t>(n);
+      sent += static_cast<std::size_t>(n);
     }
     if (error != 0) {
       // consume the SIGPIPE our write raised, so it is not left pending
@@ -409,20 +349,17 @@ void VideoEncoder::finish() {
   if (failed_) {
     throwFailure();
   }
-  ::close(pipe_fd_);
+  child_->closeStdin();
   pipe_fd_ = -1;
 
   // ffmpeg must finish the file and exit 0
-  int status = 0;
-  if (!waitForChild(pid_, kFinishTimeout, &status)) {
+  if (!child_->waitFor(kFinishTimeout)) {
     failure_ = "it did not finish within " + std::to_string(kFinishTimeout.count()) +
                " s after its input ended";
     failed_ = true;
     throwFailure();
   }
-  reaped_ = true;
-  child_status_ = status;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (child_->exitCode() != 0) {
     failure_.clear();  // how it exited says it all
     failed_ = true;
     throwFailure();
@@ -440,23 +377,14 @@ void VideoEncoder::finish() {
 }
 
 std::string VideoEncoder::reapAndDescribe() {
-  if (pid_ <= 0) {
+  if (!child_) {
     return "never started";
   }
-  if (!reaped_) {
-    int status = 0;
-    if (!waitForChild(pid_, std::chrono::duration_cast<std::chrono::milliseconds>(kReapTimeout),
-                      &status)) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status, 0);
-      reaped_ = true;
-      child_status_ = status;
-      return "did not exit and was killed";
-    }
-    reaped_ = true;
-    child_status_ = status;
+  if (!child_->waitFor(kReapTimeout)) {
+    child_->kill();
+    return "did not exit and was killed";
   }
-  return describeStatus(child_status_);
+  return child_->describeExit();
 }
 
 void VideoEncoder::throwFailure() {
@@ -478,7 +406,7 @@ void VideoEncoder::throwFailure() {
     }
 
     // one line: what happened, how ffmpeg ended, what it said
-    std::string message = settings_.ffmpeg_program + " (pid " + std::to_string(pid_) +
+    std::string message = settings_.ffmpeg_program + " (pid " + std::to_string(pid()) +
                           ") failed while encoding " + settings_.output_path + " after " +
                           std::to_string(frames_pushed_) + " frames: ";
     if (!failure_.empty()) {
@@ -541,19 +469,14 @@ std::string VideoEncoder::lastErrorLine() const {
 }
 
 void VideoEncoder::abortChild() {
-  if (pid_ > 0 && !reaped_) {
-    ::kill(pid_, SIGKILL);
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    reaped_ = true;
-    child_status_ = status;
+  if (child_) {
+    child_->kill();
   }
 }
 
 void VideoEncoder::cleanup() noexcept {
-  if (pipe_fd_ >= 0 && !writer_.joinable()) {
-    ::close(pipe_fd_);
+  if (child_ && !writer_.joinable()) {
+    child_->closeStdin();
     pipe_fd_ = -1;
   }
   if (log_fd_ >= 0) {

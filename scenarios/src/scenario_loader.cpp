@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <set>
@@ -38,6 +37,10 @@ constexpr double kEeStiffnessMin_N_m = 100.0, kEeStiffnessMax_N_m = 1e6;
 constexpr double kEeDampingMax_N_s_m = 1e4;
 // the shipped plant options, in the models folder beside the MJCF (models/MODEL_CARD.md)
 constexpr const char* kShippedPlantFile = "plant.yaml";
+// sizes of the lists (README, "Input limits"; the file's size and nesting are
+// yaml_diagnostics.hpp's): the shipped cases have at most 7 phases and 5 paper points
+constexpr std::size_t kMaxPhases = 1000;
+constexpr std::size_t kMaxPaperPoints = 1000;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -301,12 +304,9 @@ PlantOverrides readShippedPlant(const std::string& models_dir, std::string& path
   path_out.clear();
   if (models_dir.empty()) return p;
   const fs::path path = fs::path(models_dir) / kShippedPlantFile;
-  if (!fs::is_regular_file(path)) return p;
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
+  if (!fs::exists(path)) return p;
   Reader r(path.string(), errors);
-  YAML::Node root = parseYamlDocument(text.str(), path.string());
+  YAML::Node root = parseYamlDocument(readYamlFile(path.string(), "plant"), path.string());
   if (!root.IsMap()) {
     errors.push_back(path.string() + ":1: (file): expected a mapping with the key plant");
     return p;
@@ -327,6 +327,11 @@ void readPhases(Reader& r, const YAML::Node& n, Scenario& s) {
   }
   if (!n.IsSequence() || n.size() == 0) {
     r.error(n, "phases", "must be a non-empty list", "a list of at least one phase");
+    return;
+  }
+  if (n.size() > kMaxPhases) {
+    r.error(n, "phases", std::to_string(n.size()) + " phases",
+            "1 .. " + std::to_string(kMaxPhases) + " phases");
     return;
   }
   const double plate_limit = s.controller.vehicle.plate_limit_m;
@@ -372,10 +377,15 @@ void readPhases(Reader& r, const YAML::Node& n, Scenario& s) {
 
 std::string resolveScene(const std::string& scene, const std::string& base_dir,
                          const std::string& models_dir) {
+  // error-code forms: a name the system refuses (too long, a loop of links) is "no such file",
+  // not a filesystem_error out of the loader
   const fs::path p(scene);
-  if (p.is_absolute()) return fs::exists(p) ? p.string() : "";
+  std::error_code ec;
+  if (p.is_absolute()) return fs::exists(p, ec) ? p.string() : "";
   for (const fs::path& dir : {fs::path(base_dir), fs::path(models_dir)}) {
-    if (!dir.empty() && fs::exists(dir / p)) return fs::weakly_canonical(dir / p).string();
+    if (dir.empty() || !fs::exists(dir / p, ec)) continue;
+    const fs::path canonical = fs::weakly_canonical(dir / p, ec);
+    if (!ec) return canonical.string();
   }
   return "";
 }
@@ -448,7 +458,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
   const YAML::Node pts = root["paper_points"];
   if (pts.IsDefined()) {
     if (!pts.IsSequence()) r.error(pts, "paper_points", "must be a list", "[{delta_p_m, force_N}]");
-    for (std::size_t i = 0; pts.IsSequence() && i < pts.size(); ++i) {
+    const bool too_many = pts.IsSequence() && pts.size() > kMaxPaperPoints;
+    if (too_many) {
+      r.error(pts, "paper_points", std::to_string(pts.size()) + " points",
+              "at most " + std::to_string(kMaxPaperPoints) + " points");
+    }
+    for (std::size_t i = 0; !too_many && pts.IsSequence() && i < pts.size(); ++i) {
       const std::string path = "paper_points[" + std::to_string(i) + "]";
       if (!r.isMap(pts[i], path)) continue;
       r.checkKeys(pts[i], path, {"phase", "delta_p_m", "force_N", "max_speed_ratio", "behaviour"});
@@ -476,11 +491,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
 }
 
 Scenario loadScenario(const std::string& path, const std::string& models_dir) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ":0: (file): cannot open the scenario file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path, fs::path(path).parent_path().string(), models_dir);
+  return parseScenario(readYamlFile(path, "scenario"), path, fs::path(path).parent_path().string(),
+                       models_dir);
 }
 
 }  // namespace aerobull::scenarios

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -19,6 +21,88 @@
 #include "aerobull/model_tools/model_tool_error.hpp"
 
 namespace aerobull::model_tools {
+
+namespace {
+
+// Sets each mesh's primitive types from its faces; a face without a corner (a malformed PLY's
+// face list reads as such) is refused. The scene is the importer's own, writable until the next
+// post-processing call.
+void setPrimitiveTypesFromFaces(const aiScene& scene, const std::string& source) {
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    aiMesh& mesh = *scene.mMeshes[k];
+    mesh.mPrimitiveTypes = 0;
+    for (unsigned i = 0; i < mesh.mNumFaces; ++i) {
+      const unsigned n = mesh.mFaces[i].mNumIndices;
+      if (n == 0) {
+        throw InvalidModelError(source + ": cannot read the mesh: face " + std::to_string(i) +
+                                " has no vertices (allowed: 1 or more)");
+      }
+      mesh.mPrimitiveTypes |= n == 1   ? aiPrimitiveType_POINT
+                              : n == 2 ? aiPrimitiveType_LINE
+                              : n == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+    }
+  }
+}
+
+// assimp 5.2.5's PLY reader never returns on some malformed headers and frees memory it did
+// not allocate on others (found by fuzz_mesh: a header whose element lines were lost, an
+// element without its count; test/fuzz/regressions/mesh/). So a .ply file's header must follow
+// the PLY grammar before assimp reads it: "ply", "format ascii|binary_little_endian|
+// binary_big_endian 1.0", then comment, obj_info, "element NAME COUNT" and "property TYPE NAME"
+// or "property list TYPE TYPE NAME" lines (a property after an element), then end_header.
+void checkPlyHeader(const std::string& source) {
+  std::string ext = std::filesystem::path(source).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".ply") return;
+  constexpr int kMaxHeaderLines = 10000;
+  std::ifstream in(source, std::ios::binary);
+  std::string line;
+  bool in_element = false;
+  for (int n = 1; n <= kMaxHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+    const std::string keyword = w.empty() ? "" : w[0];
+    const auto isCount = [](const std::string& t) {
+      return !t.empty() && t.size() <= 9 &&
+             std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+    };
+    bool ok = false;
+    const char* allowed = "";
+    if (n == 1) {
+      ok = line == "ply";
+      allowed = "ply";
+    } else if (n == 2) {
+      ok = w.size() == 3 && keyword == "format" && w[2] == "1.0" &&
+           (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian");
+      allowed = "format ascii|binary_little_endian|binary_big_endian 1.0";
+    } else {
+      allowed =
+          "comment, obj_info, element NAME COUNT, property TYPE NAME, "
+          "property list TYPE TYPE NAME, end_header";
+      if (keyword == "comment" || keyword == "obj_info") {
+        ok = true;
+      } else if (keyword == "element") {
+        ok = w.size() == 3 && isCount(w[2]);
+        in_element = in_element || ok;
+      } else if (keyword == "property") {
+        ok = in_element && (w.size() == 3 || (w.size() == 5 && w[1] == "list"));
+      } else if (keyword == "end_header" && w.size() == 1 && in_element) {
+        return;
+      }
+    }
+    if (!ok) {
+      throw InvalidModelError(source + ":" + std::to_string(n) + ": not a PLY header line: \"" +
+                              line.substr(0, 40) + "\" (allowed: " + allowed + ")");
+    }
+  }
+  throw InvalidModelError(source + ": the PLY header has no end_header (allowed: at most " +
+                          std::to_string(kMaxHeaderLines) + " header lines)");
+}
+
+}  // namespace
 
 bool meshFormatSupported(const std::string& extension) {
   std::string ext = extension;
@@ -29,25 +113,57 @@ bool meshFormatSupported(const std::string& extension) {
 }
 
 MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& scale,
-                           const std::string& destination) {
+                           const std::string& destination, const MeshLimits& limits) {
   if ((scale.array() == 0.0).any() || !scale.allFinite()) {
     throw InvalidModelError(source + ": mesh scale must be non-zero and finite");
   }
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(source, ec);
+  if (!ec && bytes > limits.max_file_bytes) {
+    throw InvalidModelError(source + ": mesh file of " + std::to_string(bytes) +
+                            " bytes (allowed: at most " + std::to_string(limits.max_file_bytes) +
+                            " bytes)");
+  }
+  checkPlyHeader(source);
   Assimp::Importer importer;
   // URDF meshes are z-up whatever a COLLADA file declares; its <unit> still converts to metres
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // keep triangles only: points and lines have no surface to render
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                         aiProcess_JoinIdenticalVertices | aiProcess_GenNormals |
-                         aiProcess_SortByPType | aiProcess_FindDegenerates;
-  const aiScene* scene = importer.ReadFile(source, flags);
-  if (!scene || !scene->mRootNode) {
+  auto require = [&](const aiScene* s) {
+    if (s && s->mRootNode) return s;
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');
     throw InvalidModelError(source + ": cannot read the mesh: " + why);
+  };
+  // the import alone first (validated: indices within the vertices, no empty face), then the
+  // limits, then the post-processing on what passed
+  const aiScene* scene = require(importer.ReadFile(source, aiProcess_ValidateDataStructure));
+  std::size_t vertices = 0, faces = 0;
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+    vertices += scene->mMeshes[k]->mNumVertices;
+    faces += scene->mMeshes[k]->mNumFaces;
   }
+  if (vertices > limits.max_vertices) {
+    throw InvalidModelError(source + ": mesh of " + std::to_string(vertices) +
+                            " vertices (allowed: at most " + std::to_string(limits.max_vertices) +
+                            " vertices)");
+  }
+  if (faces > limits.max_triangles) {
+    throw InvalidModelError(source + ": mesh of " + std::to_string(faces) +
+                            " faces (allowed: at most " + std::to_string(limits.max_triangles) +
+                            " triangles)");
+  }
+  // assimp 5.2.5's triangulation asserts, aborting the process, when a mesh declares polygons
+  // it does not have, as after its degenerate-face step on faces left without a corner (found
+  // by fuzz_mesh on malformed PLY files, test/fuzz/regressions/mesh/). So the post-processing
+  // runs in two calls, in assimp's own step order, and the faces are checked in between.
+  require(importer.ApplyPostProcessing(aiProcess_FindDegenerates | aiProcess_PreTransformVertices));
+  setPrimitiveTypesFromFaces(*importer.GetScene(), source);
+  scene =
+      require(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_GenNormals));
 
   // every mesh of the scene, already in the root frame, into one OBJ
   std::string v, vn, f;

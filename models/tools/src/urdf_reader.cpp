@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/model_tools/model_tool_error.hpp"
@@ -38,6 +39,48 @@ std::string oneLine(std::string s) {
   return s;
 }
 
+// what readUrdf accepts (README, "Input limits"); the vehicle has 13 links and 12 joints
+constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
+constexpr int kMaxUrdfLinks = 1000;
+constexpr int kMaxUrdfJoints = 1000;
+
+// throws when the <robot> element has more than `limit` children named `element`
+void checkCount(const TiXmlElement& robot, const char* element, int limit, const char* what,
+                const std::string& name) {
+  int count = 0;
+  for (const TiXmlElement* e = robot.FirstChildElement(element); e;
+       e = e->NextSiblingElement(element)) {
+    ++count;
+  }
+  if (count > limit) {
+    throw InvalidModelError(name + ": " + std::to_string(count) + " <" + element +
+                            "> elements (allowed: at most " + std::to_string(limit) + " " + what +
+                            ")");
+  }
+}
+
+// urdfdom 3.0 passes some names it complains about to console_bridge as the printf format
+// itself: a '%' in an attribute ("carbo%n", found by fuzz_urdf) crashes or writes memory inside
+// urdfdom. So no attribute may hold one.
+void checkNoPercent(const TiXmlElement& robot, const std::string& name) {
+  std::vector<const TiXmlElement*> stack{&robot};
+  while (!stack.empty()) {
+    const TiXmlElement* e = stack.back();
+    stack.pop_back();
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (std::string(a->Value()).find('%') != std::string::npos) {
+        throw InvalidModelError(name + ":" + std::to_string(e->Row()) + ": <" + e->Value() +
+                                "> attribute " + a->Name() +
+                                " contains '%' (allowed: no '%'; urdfdom would read it as a "
+                                "printf format)");
+      }
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      stack.push_back(c);
+    }
+  }
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::string& name) {
@@ -51,6 +94,9 @@ urdf::ModelInterfaceSharedPtr readUrdfString(const std::string& xml, const std::
   if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
     throw InvalidModelError(name + ": not a URDF (the root element must be <robot>)");
   }
+  checkCount(*doc.RootElement(), "link", kMaxUrdfLinks, "links", name);
+  checkCount(*doc.RootElement(), "joint", kMaxUrdfJoints, "joints", name);
+  checkNoPercent(*doc.RootElement(), name);
   CapturingHandler handler;
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -76,6 +122,11 @@ urdf::ModelInterfaceSharedPtr readUrdf(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InvalidModelError(path + ": no such file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxUrdfFileBytes) {
+    throw InvalidModelError(path + ": " + std::to_string(bytes) + " bytes (allowed: at most " +
+                            std::to_string(kMaxUrdfFileBytes) + " bytes)");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidModelError(path + ": cannot read the file");

@@ -18,12 +18,19 @@ function(aerobull_add_test)
   if(aerobull_use_test_pch)
     target_precompile_headers(${T_NAME} REUSE_FROM aerobull_test_pch)
   endif()
+  if("slow" IN_LIST T_LABELS)
+    add_dependencies(aerobull_slow_tests ${T_NAME})
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        ENVIRONMENT "${T_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# What the tests not labelled fast need (scripts/test builds only this in the release stage):
+# the test executables with a slow test, and the command the script tests run.
+add_custom_target(aerobull_slow_tests)
 
 # the controller's tests without it: they prove what controller/ compiles with (and one of them
 # builds Eigen with EIGEN_RUNTIME_NO_MALLOC, which a shared header would not have)
@@ -51,4 +58,7 @@ if(TARGET aerobull_hw_io AND TARGET aerobull_scenario_core)
 endif()
 if(AEROBULL_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(TARGET aerobull)
+  add_dependencies(aerobull_slow_tests aerobull)
 endif()

@@ -26,6 +26,20 @@ inline const char* cameraOptionHelp() {
 #endif
 }
 
+/// Checks --seed / --seeds: a whole number 0 .. 2^64 - 1. CLI11 reads "-1" into an unsigned
+/// as 2^64 - 1 (strtoull wraps), so anything but digits is refused before the conversion.
+inline const CLI::Validator& seedValidator() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+          return "seed " + text + " is not a whole number (allowed: 0 .. 18446744073709551615)";
+        }
+        return "";
+      },
+      "SEED", "seed");
+  return validator;
+}
+
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitUnstable = 1;
 inline constexpr int kExitInvalidInput = 2;

@@ -244,7 +244,8 @@ CommandRunner registerRunCommand(CLI::App& app, const Paths& paths) {
   auto* cmd = app.add_subcommand("run", "run a scenario (default: case1) and write its outputs");
   cmd->add_option("scenario", run->scenario, "scenario file, or a shipped name (aerobull list)");
   cmd->add_option("--out", run->out_dir, "output folder (default out/<scenario name>)");
-  cmd->add_option("--seed", run->seed, "noise seed (default: the scenario's)");
+  cmd->add_option("--seed", run->seed, "noise seed (default: the scenario's)")
+      ->check(seedValidator());
   cmd->add_option("--video", run->video, "also write an H.264 MP4 of the run");
   cmd->add_option("--width", run->width, "video width [px]")->check(CLI::Range(16, 1920));
   cmd->add_option("--height", run->height, "video height [px]")->check(CLI::Range(16, 1080));
@@ -273,7 +274,8 @@ CommandRunner registerCheckCommand(CLI::App& app, const Paths& paths) {
       "check", "run a scenario and compare its per-phase metrics with a golden file");
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
   cmd->add_option("--golden", args->golden, "golden file (default scenarios/golden/<name>.json)");
-  cmd->add_option("--seed", args->seed, "noise seed (default: the scenario's)");
+  cmd->add_option("--seed", args->seed, "noise seed (default: the scenario's)")
+      ->check(seedValidator());
   cmd->add_flag("--progress", args->progress, "progress line on stderr");
   return [cmd, args, &paths] {
     if (!*cmd) return -1;
@@ -291,7 +293,7 @@ CommandRunner registerGoldenCommand(CLI::App& app, const Paths& paths) {
       "golden", "regenerate a golden file from runs over several seeds (band from their scatter)");
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
   cmd->add_option("--out", args->out, "golden file to write")->required();
-  cmd->add_option("--seeds", args->seeds, "seeds to run")->delimiter(',');
+  cmd->add_option("--seeds", args->seeds, "seeds to run")->delimiter(',')->check(seedValidator());
   cmd->add_flag("--progress", args->progress, "progress line on stderr");
   return [cmd, args, &paths] {
     return *cmd ? goldenCommand(paths, args->scenario, args->out, args->seeds, args->progress) : -1;

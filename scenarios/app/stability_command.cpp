@@ -162,7 +162,8 @@ CommandRunner registerStabilityCommand(CLI::App& app, const Paths& paths) {
   cmd->add_option("--at", args->at_s, "sim time of the linearization point [s]")
       ->excludes(phase)
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "noise seed of the run up to the point");
+  cmd->add_option("--seed", args->seed, "noise seed of the run up to the point")
+      ->check(seedValidator());
   cmd->add_option("--step-scale", args->step_scale,
                   "multiplies the finite-difference steps (default 1: 1e-6 m, rad; 1e-5 m/s)")
       ->check(CLI::PositiveNumber);

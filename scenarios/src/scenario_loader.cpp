@@ -174,7 +174,7 @@ void readGains(Reader& r, const YAML::Node& n, controller::ControllerParams& par
   }
 }
 
-// The values of the shipped plant file's `plant:` keys a scenario may start from instead.
+// Where a scenario's plant options start from: the shipped file or the ideal plant.
 enum class PlantBase { kShipped, kIdeal };
 
 // Reads a `plant:` map into p; returns the base it asks for (`base: shipped | ideal`, only in a
@@ -214,7 +214,7 @@ PlantBase readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p, bool base
                                    "ee_static_friction",
                                    "ee_kinetic_friction",
                                    "base"};
-  if (!base_allowed) keys.pop_back();
+  if (!base_allowed) keys.pop_back();  // "base", the last key
   r.checkKeys(n, "plant", keys);
   p.motor_lag = r.boolean(n, "plant", "motor_lag");
   p.servo_rate_limits = r.boolean(n, "plant", "servo_rate_limits");

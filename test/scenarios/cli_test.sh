@@ -50,6 +50,12 @@ JSON
   && grep -qF '| stable / oscillating |' "$tmp/o" && ok "report: whole-phase peaks beside the paper's" \
   || { bad "report row (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
 
+# a negative seed is an error naming the option, not 2^64 - 1; nothing runs
+"$bin" run "$data/short_push.yaml" --seed -1 --out "$tmp/negative_seed" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 2 ]] && grep -q -- '--seed' "$tmp/e" && grep -q 'not a whole number' "$tmp/e" \
+  && [[ ! -e $tmp/negative_seed ]] && ok "negative seed exits 2 naming --seed" \
+  || { bad "negative seed (rc $rc)"; cat "$tmp/e"; }
+
 # unknown subcommand / option: exit 2
 "$bin" fly >/dev/null 2>&1; rc=$?
 [[ $rc == 2 ]] && ok "unknown command exits 2" || bad "unknown command exit $rc"

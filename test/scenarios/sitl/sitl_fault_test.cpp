@@ -62,9 +62,13 @@ void expectReportedWithinFewCycles(const SitlResult& result, int lost_after,
   bool in_events = false;
   for (const SitlEvent& event : result.events) in_events = in_events || event.text == fault.text;
   EXPECT_TRUE(in_events);
-  // still dead at the end: the run is not ok
-  ASSERT_FALSE(result.devices_faulty_at_end.empty());
-  EXPECT_NE(result.devices_faulty_at_end.front().find(device), std::string::npos);
+  // still dead at the end, so the run is not ok (a host stall under a loaded sanitizer
+  // build may have made the other servo miss its 2 ms deadline too: it may be listed first)
+  bool dead_at_end = false;
+  for (const std::string& faulty : result.devices_faulty_at_end) {
+    dead_at_end = dead_at_end || faulty.find(device) != std::string::npos;
+  }
+  EXPECT_TRUE(dead_at_end) << "not among the devices faulty at the end: " << device;
   EXPECT_FALSE(result.ok());
   // a dead servo is not a reason to fall out of the sky: the loop keeps flying on the last
   // read-back

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,6 +39,11 @@ inline const CLI::Validator& seedValidator() {
       },
       "SEED", "seed");
   return validator;
+}
+
+/// Wall-clock seconds since `start` (progress lines, --benchmark).
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 inline constexpr int kExitOk = 0;

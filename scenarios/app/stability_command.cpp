@@ -30,10 +30,6 @@ struct StabilityArgs {
   bool benchmark = false;
 };
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 int stability(const Paths& paths, const StabilityArgs& args) {
   scenarios::Scenario scenario;
   try {

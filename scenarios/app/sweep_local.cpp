@@ -51,10 +51,6 @@ double cpuSeconds() {
   return s(u.ru_utime) + s(u.ru_stime);
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void printFactors(const SweepResults& results) {
   std::printf("%8s %20s %10s\n", "l [m]", "F_max_stable [N]", "F/(m g)");
   for (const ForceFactor& f : forceFactors(results)) {

@@ -26,7 +26,7 @@ struct BadInput {
 };
 
 /// gtest parameter name from the case's file: letters and digits, the rest as '_'.
-std::string testName(const ::testing::TestParamInfo<BadInput>& info) {
+std::string badInputName(const ::testing::TestParamInfo<BadInput>& info) {
   std::string name = info.param.file;
   for (char& c : name) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -67,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"unsupported_mesh.urdf", "unsupported mesh format '.sldprt'"},
                       // its package:// mesh without a --package for it
                       BadInput{"mesh_robot.urdf", "package 'test_meshes' not found"}),
-    testName);
+    badInputName);
 
 // The input limits (README, "Input limits"), each one line naming the file and the range.
 std::string messageOf(const std::function<void()>& f) {

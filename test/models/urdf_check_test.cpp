@@ -76,7 +76,7 @@ struct Alteration {
 };
 
 /// gtest parameter name from the case's what: letters and digits, the rest as '_'.
-std::string testName(const ::testing::TestParamInfo<Alteration>& info) {
+std::string alterationName(const ::testing::TestParamInfo<Alteration>& info) {
   std::string name = info.param.what;
   for (char& c : name) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -116,7 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "rotor3 z axis (tilt 0.5 rad)"},
         Alteration{"shift revolute", "<joint name=\"shift\" type=\"prismatic\">",
                    "<joint name=\"shift\" type=\"continuous\">", "joint shift type"}),
-    testName);
+    alterationName);
 
 TEST(ModelCheck, FaithfulReprintPasses) {
   // the base's I_xx printed with one more digit, inside half a unit of the MJCF's last digit

@@ -10,10 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pi.hpp"
+
 namespace aerobull::scenarios::analysis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void validate(const Eigen::MatrixXd& A, double period_s, const std::vector<std::string>& names,

@@ -8,10 +8,10 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "pi.hpp"
+
 namespace aerobull::scenarios::analysis {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Peak {
   double t_s;

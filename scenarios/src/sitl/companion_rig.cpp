@@ -9,14 +9,11 @@
 #include "aerobull/hw/servo_channels.hpp"
 #include "aerobull/hw/xl430_driver.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
+#include "dds_thread_priority.hpp"
 
 namespace aerobull::scenarios::sitl {
 
 namespace {
-
-/// The DDS receive threads' SCHED_FIFO priority below the loop's: the odometry callback must
-/// not wait behind the builds of a shared host, and must not preempt the loop either.
-constexpr int kDdsBelowLoopPriority = 10;
 
 /// The EE reach the push setpoints use, from the scenario's model at rest (as the runner and
 /// SitlRig take it from their plant): the companion flies no plant, it only reads the model.

@@ -18,6 +18,7 @@
 #include "aerobull/scenarios/sitl/emulated_servo_shafts.hpp"
 #include "aerobull/scenarios/sitl/plant_motor_publisher.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
+#include "dds_thread_priority.hpp"
 #include "px4_msgs/msg/ActuatorMotorsPubSubTypes.h"
 #include "px4_msgs/msg/OffboardControlModePubSubTypes.h"
 #include "px4_msgs/msg/VehicleCommandPubSubTypes.h"
@@ -28,9 +29,6 @@ namespace aerobull::scenarios::sitl {
 
 namespace msg = px4_msgs::msg::dds_;
 namespace dds = hw::dds;
-
-/// The DDS receive threads' SCHED_FIFO priority below the plant thread's (as the companion's).
-constexpr int kDdsBelowLoopPriority = 10;
 
 /// NAVIGATION_STATE_MANUAL (VehicleStatus.msg v1.15): where the failsafe leaves the nav state.
 constexpr std::uint8_t kNavigationStateManual = 0;

@@ -8,6 +8,7 @@
 
 #include "../../common/tolerances.hpp"
 #include "mass_spring.hpp"
+#include "signals.hpp"
 
 namespace aerobull::scenarios::analysis {
 namespace {
@@ -16,7 +17,6 @@ using namespace testing;
 using test::kPoleRelTol;
 using test::kShareTol;
 
-constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kNames = {"x", "vx"};
 
 // relative distance |a - b| / |b|

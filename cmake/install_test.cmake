@@ -9,11 +9,6 @@ endif()
 if(NOT EXISTS ${PREFIX}/share/aerobull/models/plant.yaml)
   message(FATAL_ERROR "the shipped plant share/aerobull/models/plant.yaml was not installed")
 endif()
-execute_process(COMMAND ${PREFIX}/bin/aerobull run case2 --out ${PREFIX}/out/case2 --no-plots
-                WORKING_DIRECTORY ${PREFIX} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
-# 0 = all stable, 1 = completed with an unstable phase: both are results
-if(NOT (rc EQUAL 0 OR rc EQUAL 1) OR NOT EXISTS ${PREFIX}/out/case2/summary.json)
-  message(FATAL_ERROR "installed aerobull run case2 failed (${rc}):\n${out}\n${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_case2_check.cmake)
+aerobull_check_runs_case2(${PREFIX}/bin/aerobull ${PREFIX} ${PREFIX}/out/case2 "installed")
 message(STATUS "installed aerobull ran case2 from ${PREFIX}")

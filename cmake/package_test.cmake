@@ -94,11 +94,6 @@ run_or_fail("unpacked aerobull list" ${exe} list)
 if(NOT out MATCHES "unpacked_probe")
   message(FATAL_ERROR "the unpacked aerobull does not read ${root}/usr/share/aerobull:\n${out}")
 endif()
-execute_process(COMMAND ${exe} run case2 --out ${WORK}/out/case2 --no-plots
-                WORKING_DIRECTORY ${root} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
-# 0 = all stable, 1 = completed with an unstable phase: both are results
-if(NOT (rc EQUAL 0 OR rc EQUAL 1) OR NOT EXISTS ${WORK}/out/case2/summary.json)
-  message(FATAL_ERROR "unpacked aerobull run case2 failed (${rc}):\n${out}\n${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_case2_check.cmake)
+aerobull_check_runs_case2(${exe} ${root} ${WORK}/out/case2 "unpacked")
 message(STATUS "${debs}: Depends ${depends}; unpacked aerobull ran case2")

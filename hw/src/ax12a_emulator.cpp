@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "aerobull/hw/dynamixel_packet_stream.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 
 namespace aerobull::hw {
@@ -150,30 +151,21 @@ void Ax12aEmulator::setWord(std::uint8_t address, std::uint16_t value) {
 }
 
 void Ax12aEmulator::serve(ByteBuffer<2048>& rx) {
-  for (;;) {
-    rx.eraseFront(protocol1::findHeader(rx.data(), rx.size()));
-    std::optional<std::size_t> size;
+  takePackets<Protocol1>(rx, [this](const std::uint8_t* data, std::size_t size) {
     try {
-      size = protocol1::packetSize(rx.data(), rx.size());
-    } catch (const PacketError&) {
-      rx.eraseFront(1);
-      continue;
-    }
-    if (!size || rx.size() < *size) return;
-    try {
-      const auto packet = protocol1::decodeInstruction(rx.data(), *size);
+      const auto packet = protocol1::decodeInstruction(data, size);
       countPacket();
       handle(packet);
     } catch (const PacketError& error) {
       // a device answers a corrupted packet addressed to it with the checksum bit
-      if (error.fault() == PacketFault::kBadChecksum && rx[2] == table_[addr::kId]) {
+      constexpr std::size_t kIdIndex = 2;
+      if (error.fault() == PacketFault::kBadChecksum && data[kIdIndex] == table_[addr::kId]) {
         const auto status =
-            protocol1::encodeStatus(rx[2], kChecksum | faults_.error_bits, nullptr, 0);
+            protocol1::encodeStatus(data[kIdIndex], kChecksum | faults_.error_bits, nullptr, 0);
         reply(status.data(), status.size());
       }
     }
-    rx.eraseFront(*size);
-  }
+  });
 }
 
 std::uint8_t Ax12aEmulator::applyWrite(std::uint8_t address, const std::uint8_t* data,

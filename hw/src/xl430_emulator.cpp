@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "aerobull/hw/dynamixel_packet_stream.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 
 namespace aerobull::hw {
@@ -228,31 +229,21 @@ std::uint8_t Xl430Emulator::statusError(std::uint8_t error) const {
 }
 
 void Xl430Emulator::serve(ByteBuffer<2048>& rx) {
-  for (;;) {
-    rx.eraseFront(protocol2::findHeader(rx.data(), rx.size()));
-    std::optional<std::size_t> size;
+  takePackets<Protocol2>(rx, [this](const std::uint8_t* data, std::size_t size) {
     try {
-      size = protocol2::packetSize(rx.data(), rx.size());
-    } catch (const PacketError&) {
-      rx.eraseFront(1);
-      continue;
-    }
-    if (!size || rx.size() < *size) return;
-    try {
-      const auto packet = protocol2::decodeInstruction(rx.data(), *size);
+      const auto packet = protocol2::decodeInstruction(data, size);
       countPacket();
       handle(packet);
     } catch (const PacketError& error) {
       // a device answers a corrupted packet addressed to it with "CRC error"
       constexpr std::size_t kIdIndex = 4;
-      if (error.fault() == PacketFault::kBadChecksum && rx[kIdIndex] == table_[addr::kId]) {
+      if (error.fault() == PacketFault::kBadChecksum && data[kIdIndex] == table_[addr::kId]) {
         const auto status =
-            protocol2::encodeStatus(rx[kIdIndex], statusError(err::kCrc), nullptr, 0);
+            protocol2::encodeStatus(data[kIdIndex], statusError(err::kCrc), nullptr, 0);
         reply(status.data(), status.size());
       }
     }
-    rx.eraseFront(*size);
-  }
+  });
 }
 
 std::uint8_t Xl430Emulator::applyWrite(std::uint16_t address, const std::uint8_t* data,

@@ -1,8 +1,9 @@
 // The Dynamixel fuzz targets' checks, one template for both protocols: the bytes decoded as one
 // instruction and as one status packet (a packet that decodes must encode back to the same
 // bytes: the codecs agree on stuffing, length and checksum), and the bytes as a serial stream
-// cut into packets the way the servo emulators' receive loop does (hw/src/xl430_emulator.cpp,
-// serve()), fed in chunks whose sizes the first byte picks.
+// cut into packets by the servo emulators' receive loop (hw::takePackets,
+// hw/include/aerobull/hw/dynamixel_packet_stream.hpp), fed in chunks whose sizes the first byte
+// picks.
 #pragma once
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "aerobull/hw/byte_buffer.hpp"
 #include "aerobull/hw/dynamixel_error.hpp"
+#include "aerobull/hw/dynamixel_packet_stream.hpp"
 
 namespace aerobull::fuzz {
 
@@ -19,8 +21,7 @@ void requireSameBytes(const Packet& encoded, const std::uint8_t* data, std::size
   if (encoded.size() != size || !std::equal(encoded.begin(), encoded.end(), data)) std::abort();
 }
 
-/// P: a protocol namespace wrapped in a struct (decodeInstruction, decodeStatus,
-/// encodeInstruction, encodeStatus, findHeader, packetSize, kHeaderSize). An encoder that
+/// P: hw::Protocol1 or hw::Protocol2 (dynamixel_packet_stream.hpp). An encoder that
 /// throws on what its decoder accepted escapes as an uncaught exception: a finding too.
 template <class P>
 void checkDynamixelBytes(const std::uint8_t* data, std::size_t size) {
@@ -50,27 +51,15 @@ void checkDynamixelBytes(const std::uint8_t* data, std::size_t size) {
   const std::size_t chunk = size == 0 ? 1 : 1 + data[0] % 64;
   for (std::size_t at = 0; at < size; at += chunk) {
     const std::size_t n = std::min(chunk, size - at);
-    if (n > rx.capacity() - rx.size()) std::abort();  // the loop below must keep rx short
+    if (n > rx.capacity() - rx.size()) std::abort();  // takePackets must keep rx short
     rx.append(data + at, n);
-    for (;;) {
-      const std::size_t skip = P::findHeader(rx.data(), rx.size());
-      if (skip > rx.size()) std::abort();
-      rx.eraseFront(skip);
-      std::optional<std::size_t> packet_size;
+    hw::takePackets<P>(rx, [](const std::uint8_t* packet, std::size_t packet_size) {
+      if (packet_size < P::kHeaderSize) std::abort();
       try {
-        packet_size = P::packetSize(rx.data(), rx.size());
-      } catch (const PacketError&) {
-        rx.eraseFront(1);
-        continue;
-      }
-      if (packet_size && *packet_size < P::kHeaderSize) std::abort();
-      if (!packet_size || rx.size() < *packet_size) break;
-      try {
-        P::decodeInstruction(rx.data(), *packet_size);
+        P::decodeInstruction(packet, packet_size);
       } catch (const PacketError&) {
       }
-      rx.eraseFront(*packet_size);
-    }
+    });
   }
 }
 

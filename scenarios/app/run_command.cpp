@@ -24,6 +24,13 @@ namespace fs = std::filesystem;
 using scenarios::RunResult;
 using scenarios::Scenario;
 
+/// `v` rounded to `decimals` places, with a value that rounds to zero from below printed as
+/// 0.000, not -0.000 (the plate's l settles a fraction of a millimetre below zero).
+double rounded(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale + 0.0;
+}
+
 void printTable(const Scenario& s, const RunResult& r) {
   const double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   std::printf("\n%s (seed %llu): %.1f s simulated in %.1f s (%.*fx real time)\n", s.name.c_str(),
@@ -35,9 +42,9 @@ void printTable(const Scenario& s, const RunResult& r) {
     char dp[16] = "-";
     if (p.push) std::snprintf(dp, sizeof dp, "%.2f", p.delta_p_m);
     std::printf("%-16s %8s %6.3f %7.2f +- %4.2f %8.2f %6.2f %6.2f %8.2f %7.2f  %s\n",
-                p.name.c_str(), dp, p.l_m, p.force_mean_N, p.force_std_N, p.force_max_N,
-                p.omega_ratio_max_back, p.omega_ratio_max_front, p.attitude_error_max_deg,
-                p.contact_fraction, p.verdict.c_str());
+                p.name.c_str(), dp, rounded(p.l_m, 3), rounded(p.force_mean_N, 2), p.force_std_N,
+                p.force_max_N, p.omega_ratio_max_back, p.omega_ratio_max_front,
+                p.attitude_error_max_deg, p.contact_fraction, p.verdict.c_str());
   }
   if (r.record.failure != scenarios::Failure::kNone) {
     std::printf("run ended early: %s: %s\n", scenarios::failureName(r.record.failure),

@@ -33,6 +33,9 @@ for f in timeseries.csv summary.json push.png rotors.png attitude.png force_vs_d
 done
 ls -A "$tmp/run" | grep -q '^\.' && bad "temporary files left behind" || ok "no temporary files left"
 grep -q '"force_mean_N"' "$tmp/run/summary.json" && ok "summary has force_mean_N" || bad "summary fields"
+# the hover's plate settles a fraction of a millimetre below zero: the table prints 0.000
+grep -qE -- '(^| )-0\.0+( |$)' "$tmp/o" && { bad "a negative zero in the result table"; cat "$tmp/o"; } \
+  || ok "no negative zero in the result table"
 
 # report: the paper's peak rotor speed beside the whole phase's max / p99 (not the settled max),
 # the force oscillation's frequency shown only when the oscillation verdict is not stable

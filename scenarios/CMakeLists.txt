@@ -45,7 +45,7 @@ if(TARGET aerobull_sim)
 
   add_executable(aerobull app/main.cpp app/run_command.cpp app/render_command.cpp
                  app/report_command.cpp app/sweep_command.cpp app/model_command.cpp
-                 app/sitl_command.cpp)
+                 app/sitl_command.cpp app/interrupt.cpp app/staged_output.cpp)
   target_link_libraries(aerobull PRIVATE aerobull::runner CLI11::CLI11 nlohmann_json::nlohmann_json
                         aerobull_warnings)
   if(TARGET aerobull_render)

@@ -3,8 +3,6 @@
 // the DDS link (hw/include/aerobull/hw/dds/), the servos over their serial lines. Against
 // `aerobull sitl SCENARIO --dds` (the PX4 stand-in), which prints the pty paths of its servo
 // emulators for --tilt-port / --plate-port.
-#include <signal.h>
-
 #include <atomic>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rig_errors.hpp"
 #if defined(AEROBULL_WITH_HW) && defined(AEROBULL_WITH_DDS)
 #include "aerobull/hw/dynamixel_error.hpp"
@@ -31,7 +30,7 @@ namespace {
 /// printed; PX4's offboard-loss failsafe takes over the vehicle).
 std::atomic<scenarios::sitl::CompanionRig*> g_running_rig{nullptr};
 
-extern "C" void stopOnSignal(int /*signal*/) {
+void stopRunningRig() {
   if (auto* rig = g_running_rig.load()) rig->requestStop();
 }
 
@@ -82,11 +81,7 @@ int runCompanion(const Paths& paths, const CompanionArgs& args) {
   try {
     scenarios::sitl::CompanionRig rig(scenario, options);
     g_running_rig.store(&rig);
-    struct sigaction action {};
-    action.sa_handler = stopOnSignal;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGINT, &action, nullptr);
-    ::sigaction(SIGTERM, &action, nullptr);
+    const InterruptHandlers interrupt_handlers(stopRunningRig);
     result = rig.run(duration_s);
     g_running_rig.store(nullptr);
   } catch (const std::exception&) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "aerobull/scenarios/golden.hpp"
 #include "aerobull/scenarios/outputs.hpp"
@@ -13,6 +14,8 @@
 #include "aerobull/scenarios/scenario_loader.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 #include "commands.hpp"
+#include "interrupt.hpp"
+#include "staged_output.hpp"
 #ifdef AEROBULL_WITH_RENDER
 #include "aerobull/render/video_recorder.hpp"
 #endif
@@ -96,20 +99,47 @@ int listCommand(const Paths& paths) {
   return kExitOk;
 }
 
+// The one line of an interrupted run: where it stopped (`during`: a failure the signal caused
+// ended the run, e.g. ffmpeg got the terminal's SIGINT too) and what it kept.
+int reportInterruptedRun(const RunResult& result, bool during, const std::string& out,
+                         bool video_written, const std::string& video) {
+  char where[160];
+  if (result.interrupted) {
+    std::snprintf(where, sizeof where, "at t = %.1f s of phase %s", result.sim_time_s,
+                  result.interrupted_phase.c_str());
+  } else {
+    std::snprintf(where, sizeof where, "%s",
+                  during ? "during the run" : "after the run, before its outputs were in place");
+  }
+  std::cerr << "aerobull run: interrupted (" << interruptName() << ") " << where
+            << "; nothing written to " << out
+            << (video_written ? " (the video " + video + " is complete)" : "") << "\n";
+  return interruptExitCode();
+}
+
 int runCommand(const Paths& paths, const RunArgs& args) {
   Scenario scenario;
   if (!loadOrReport(paths, args.scenario, scenario)) return kExitInvalidInput;
   if (args.seed) scenario.seed = *args.seed;
   const std::string out = args.out_dir.empty() ? "out/" + scenario.name : args.out_dir;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || access(out.c_str(), W_OK) != 0) {
+  // the outputs appear in `out` only once all of them are complete (staged_output.hpp); a video
+  // asked for inside `out` needs the folder before the first frame
+  std::optional<StagedOutput> stage;
+  try {
+    if (!args.video.empty() && fs::absolute(args.video).lexically_normal().parent_path() ==
+                                   (fs::absolute(out) / "x").lexically_normal().parent_path()) {
+      fs::create_directories(out);
+    }
+    stage.emplace(out);
+  } catch (const std::exception&) {
     std::cerr << out << ": cannot create or write the output folder\n";
     return kExitCouldNotRun;
   }
+  const InterruptHandlers interrupt_handlers;
 
   scenarios::RunOptions options;
   options.progress = progressWanted(args.progress);
+  options.stop = &interruptFlag();
 #ifdef AEROBULL_WITH_RENDER
   std::unique_ptr<render::VideoRecorder> video;
   if (!args.video.empty()) {
@@ -139,29 +169,47 @@ int runCommand(const Paths& paths, const RunArgs& args) {
   }
 #endif
 
+  // a signal ends the run at its next step; a failure it caused (ffmpeg or gnuplot got the
+  // terminal's SIGINT too) is reported as the interruption, not as an error
   RunResult result;
+  bool video_written = false, failed = false;
   try {
     result = scenarios::runScenario(scenario, options);
 #ifdef AEROBULL_WITH_RENDER
-    if (video) video->finish();
+    if (video && !interrupted()) {
+      video->finish();
+      video_written = true;
+    }
 #endif
   } catch (const std::exception& e) {
-    std::cerr << "aerobull run: " << e.what() << "\n";
-    return kExitCouldNotRun;
+    if (!interrupted()) {
+      std::cerr << "aerobull run: " << e.what() << "\n";
+      return kExitCouldNotRun;
+    }
+    failed = true;
   }
+#ifdef AEROBULL_WITH_RENDER
+  video.reset();  // without finish(): ffmpeg is killed and its temporary file removed
+#endif
+  if (interrupted()) return reportInterruptedRun(result, failed, out, video_written, args.video);
 
   try {
-    const fs::path dir(out);
+    const fs::path dir(stage->dir());
     scenarios::writeFileAtomically((dir / "timeseries.csv").string(),
                                    scenarios::timeseriesCsv(result.record));
     scenarios::writeFileAtomically(
         (dir / "summary.json").string(),
         scenarios::summaryJson(scenario, result.record, result.model_hash));
-    if (!args.no_plots) scenarios::writePlots(out, scenario, result.record);
+    if (!args.no_plots) scenarios::writePlots(dir.string(), scenario, result.record);
+    if (!interrupted()) stage->publish();
   } catch (const std::exception& e) {
-    std::cerr << "aerobull run: " << e.what() << "\n";
-    return kExitCouldNotRun;
+    if (!interrupted()) {
+      stage->keep();
+      std::cerr << "aerobull run: " << e.what() << "\n";
+      return kExitCouldNotRun;
+    }
   }
+  if (interrupted()) return reportInterruptedRun(result, false, out, video_written, args.video);
   printTable(scenario, result);
   std::printf("outputs in %s/\n", out.c_str());
   return result.record.anyUnstable() ? kExitUnstable : kExitOk;

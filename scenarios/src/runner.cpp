@@ -77,7 +77,13 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
                     phase.isPush() && references.contactPoint().has_value());
       progress.update(s.time_s, k, phase.name);
       if (options.stop_after_s && s.time_s >= *options.stop_after_s) break;
+      if (options.stop && options.stop->load(std::memory_order_relaxed)) {
+        result.interrupted = true;
+        result.interrupted_phase = phase.name;
+        break;
+      }
     }
+    if (result.interrupted) break;
     const Failure failure = monitor.failure();
     record.failure_detail = monitor.detail();
     record.phases.push_back(computePhaseMetrics(scenario, k, record.samples, phase_start_s, failure,

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 
@@ -51,6 +53,27 @@ TEST(Runner, FlipIsDetectedAndEndsTheRun) {
   EXPECT_EQ(r.record.phases[0].verdict, "flip");
   EXPECT_FALSE(r.record.phases[1].completed);
   EXPECT_LT(r.record.samples.size(), static_cast<std::size_t>(2.0 / 0.004));
+}
+
+TEST(Runner, StopFlagEndsTheRunAfterTheStepThatSawIt) {
+  const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  // raised during step 600 (t = 2.4 s, the push phase), as a signal handler would
+  std::atomic<bool> stop{false};
+  std::size_t steps = 0;
+  RunOptions options;
+  options.stop = &stop;
+  options.observer = [&](const sim::Plant&, const Sample&, const std::string&) {
+    if (++steps == 600) stop = true;
+  };
+  const RunResult r = runScenario(s, options);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.interrupted_phase, "push");
+  EXPECT_EQ(r.record.samples.size(), 600u);
+  EXPECT_EQ(steps, 600u);
+  // the hover phase is complete, the interrupted push has no metrics
+  ASSERT_EQ(r.record.phases.size(), 1u);
+  EXPECT_EQ(r.record.phases[0].name, "hover");
+  EXPECT_FALSE(runScenario(s).interrupted);
 }
 
 }  // namespace

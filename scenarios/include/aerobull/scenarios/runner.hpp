@@ -3,6 +3,7 @@
 // (sample_recorder.hpp), failures (failure_monitor.hpp), metrics per phase (metrics.hpp).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -31,6 +32,9 @@ struct RunOptions {
   StabilityRule stability;
   /// Ends the run once the sim time reaches this [s] (a still at --at T needs no more).
   std::optional<double> stop_after_s;
+  /// Polled after every control step (a signal handler sets it): once true the run ends there
+  /// with RunResult::interrupted, and its record is incomplete (callers write nothing of it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunResult {
@@ -38,6 +42,9 @@ struct RunResult {
   std::string model_hash;    ///< FNV-1a of the compiled model (MJB bytes)
   double wall_time_s = 0.0;  ///< not written to any output file: runs stay byte-identical
   double sim_time_s = 0.0;
+  /// RunOptions::stop ended the run in the phase `interrupted_phase`, at sim_time_s.
+  bool interrupted = false;
+  std::string interrupted_phase;
 };
 
 /// Runs to the end or to the first failure. Throws sim::ModelLoadError / SimulationError

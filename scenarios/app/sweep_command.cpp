@@ -18,6 +18,10 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--shard", args->shard,
                     "run only shard I of N (0 <= I < N): writes shard-I-of-N.json for merge");
+  auto* resume = sweep->add_option(
+      "--resume", args->resume,
+      "output folder of an interrupted sweep of this grid: run only the points missing from "
+      "its points/ records, then write the outputs (byte-identical to a run in one go)");
   sweep->add_flag("--yes", args->yes, "run a grid of more than --max-points points");
   sweep
       ->add_option("--max-points", args->max_points,
@@ -49,6 +53,7 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       ->needs(slurm);
   sweep->add_flag("--wait", args->wait, "wait for the array, then merge into --out")->needs(slurm);
   slurm->excludes(bench);
+  resume->excludes(bench)->excludes(slurm)->excludes("--shard");
 
   auto* merge = sweep->add_subcommand(
       "merge", "combine shard outputs (shard-I-of-N.json) into sweep.csv, sweep.json and maps");

@@ -18,6 +18,7 @@ struct SweepArgs {
   std::string out_dir;  ///< default out/sweeps/<grid name>
   int jobs = 0;         ///< 0: the machine's core count
   std::string shard;    ///< "I/N", empty for the whole grid
+  std::string resume;   ///< output folder of an interrupted run: compute only its missing points
   bool yes = false;     ///< run a grid above max_points
   int max_points = 500;
   bool progress = false;
@@ -43,7 +44,8 @@ int sweepJobs(const SweepArgs& args);
 /// Creates the output folder; prints the problem and returns false when it cannot.
 bool makeOutputDir(const std::string& dir);
 
-/// Writes the merged results' outputs and prints the closing summary; returns the exit code.
+/// Writes the merged results' outputs (all complete before any is in place) and prints the
+/// closing summary; returns the exit code (interruptExitCode() when a signal came meanwhile).
 int writeSweep(const scenarios::sweep::SweepResults& results, const std::string& out_dir,
                bool plots);
 

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include "aerobull/scenarios/scenario_loader.hpp"
 #include "aerobull/scenarios/sweep/executor.hpp"
 #include "aerobull/scenarios/sweep/sweep_outputs.hpp"
+#include "interrupt.hpp"
+#include "staged_output.hpp"
 #include "sweep_command.hpp"
 
 namespace aerobull::app {
@@ -42,6 +45,11 @@ std::optional<ShardSpec> parseShard(const std::string& text) {
 }
 
 bool progressWanted(bool forced) { return forced || isatty(STDERR_FILENO); }
+
+bool sameFolder(const std::string& a, const std::string& b) {
+  // the trailing "x" makes "out/" and "out" the same folder
+  return (fs::absolute(a) / "x").lexically_normal() == (fs::absolute(b) / "x").lexically_normal();
+}
 
 // CPU time of the whole process (every worker thread) [s]
 double cpuSeconds() {
@@ -95,8 +103,18 @@ bool makeOutputDir(const std::string& dir) {
 
 int writeSweep(const SweepResults& results, const std::string& out_dir, bool plots) {
   try {
-    writeSweepOutputs(out_dir, results, plots);
+    // every file complete before any is in place: an interruption leaves out_dir as it was
+    StagedOutput stage(out_dir);
+    try {
+      writeSweepOutputs(stage.dir(), results, plots);
+    } catch (const std::exception&) {
+      if (!interrupted()) stage.keep();  // the gnuplot log the message names stays
+      throw;
+    }
+    if (interrupted()) return interruptExitCode();
+    stage.publish();
   } catch (const std::exception& e) {
+    if (interrupted()) return interruptExitCode();
     std::cerr << "aerobull sweep: " << e.what() << "\n";
     return kExitCouldNotRun;
   }
@@ -113,28 +131,98 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
   const std::optional<Grid> grid = loadSweepGrid(paths, args);
   if (!grid) return kExitInvalidInput;
   const ShardSpec spec = args.shard.empty() ? ShardSpec{} : *parseShard(args.shard);
-  const std::string out = args.out_dir.empty() ? "out/sweeps/" + grid->name : args.out_dir;
+  const bool resume = !args.resume.empty();
+  if (resume && !args.out_dir.empty() && !sameFolder(args.out_dir, args.resume)) {
+    std::cerr << "--resume: " << args.resume << " is not --out " << args.out_dir
+              << " (allowed: --resume DIR alone: DIR is the output folder)\n";
+    return kExitInvalidInput;
+  }
+  const std::string out = resume                 ? args.resume
+                          : args.out_dir.empty() ? "out/sweeps/" + grid->name
+                                                 : args.out_dir;
+  if (resume && !fs::is_directory(out)) {
+    std::cerr << "--resume: " << out
+              << ": no such folder (allowed: the output folder of an interrupted sweep)\n";
+    return kExitInvalidInput;
+  }
   const int total = static_cast<int>(grid->points.size());
   const std::vector<int> indices = shardIndices(total, spec.shard, spec.shards);
   const int jobs = sweepJobs(args);
+  // a whole-grid run keeps every finished point at once (OUT/points/): --resume needs no more
+  const bool records = args.shard.empty();
+  const std::string records_dir = (fs::path(out) / kPointRecordsFolder).string();
+  const InterruptHandlers interrupt_handlers;
 
   Shard shard;
   shard.shard = spec.shard;
   shard.shards = spec.shards;
+  std::vector<PointResult> kept;  // records of the earlier run (--resume)
+  std::vector<int> todo;
   const auto start = std::chrono::steady_clock::now();
   try {
     const CompiledScene scene(grid->points.front().scenario.scene_path);
-    if (!makeOutputDir(out)) return kExitCouldNotRun;
     shard.header = headerOf(*grid, scene.hash());
+    if (resume) {
+      try {
+        kept = loadPointRecords(records_dir, shard.header);
+      } catch (const MergeError& e) {
+        for (const auto& m : e.messages()) std::cerr << m << "\n";
+        return kExitInvalidInput;
+      }
+    } else {
+      if (!makeOutputDir(out)) return kExitCouldNotRun;
+      std::error_code ec;
+      if (records) fs::remove_all(records_dir, ec);  // a run from zero: no earlier points
+    }
+    if (records && !makeOutputDir(records_dir)) return kExitCouldNotRun;
+    std::vector<char> done(static_cast<std::size_t>(total), 0);
+    for (const PointResult& p : kept) done[static_cast<std::size_t>(p.index)] = 1;
+    for (int i : indices) {
+      if (!done[static_cast<std::size_t>(i)]) todo.push_back(i);
+    }
+    PoolHooks hooks;
+    hooks.stop = &interruptFlag();
+    if (records) {
+      hooks.finished = [&](const PointResult& p) {
+        writePointRecord(records_dir, shard.header, p);
+      };
+    }
     const std::string label = args.shard.empty() ? grid->name : grid->name + " shard " + args.shard;
-    SweepProgress progress(progressWanted(args.progress), label, static_cast<int>(indices.size()));
-    shard.points = runPoints(*grid, scene, indices, jobs, progress);
+    SweepProgress progress(progressWanted(args.progress), label, static_cast<int>(todo.size()));
+    shard.points = runPoints(*grid, scene, todo, jobs, progress, hooks);
   } catch (const std::exception& e) {
-    std::cerr << "aerobull sweep: " << e.what() << "\n";
-    return kExitCouldNotRun;
+    if (!interrupted()) {
+      std::cerr << "aerobull sweep: " << e.what() << "\n";
+      return kExitCouldNotRun;
+    }
   }
-  std::fprintf(stderr, "%s: %zu points on %d jobs in %.1f s\n", grid->name.c_str(), indices.size(),
-               jobs, secondsSince(start));
+  const auto reportInterrupted = [&](const char* when) {
+    // counted on disk: a point that failed meanwhile may have left the pool's result empty
+    std::size_t points = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(records_dir, ec)) {
+      points += e.path().filename().string().rfind("shard-", 0) == 0 ? 1 : 0;
+    }
+    if (records) {
+      std::fprintf(stderr,
+                   "aerobull sweep: interrupted (%s) %s; %zu of %d points kept in %s/ (resume "
+                   "with --resume %s)\n",
+                   interruptName(), when, points, total, records_dir.c_str(), out.c_str());
+    } else {
+      std::fprintf(stderr, "aerobull sweep: interrupted (%s) %s; nothing written to %s\n",
+                   interruptName(), when, out.c_str());
+    }
+    return interruptExitCode();
+  };
+  if (interrupted()) {
+    char when[64];
+    std::snprintf(when, sizeof when, "after %.1f s", secondsSince(start));
+    return reportInterrupted(when);
+  }
+  const std::string resumed =
+      kept.empty() ? "" : " (" + std::to_string(kept.size()) + " kept from the earlier run)";
+  std::fprintf(stderr, "%s: %zu points on %d jobs in %.1f s%s\n", grid->name.c_str(), todo.size(),
+               jobs, secondsSince(start), resumed.c_str());
 
   if (!args.shard.empty()) {
     const std::string file = (fs::path(out) / shardFileName(spec.shard, spec.shards)).string();
@@ -147,8 +235,14 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     std::printf("wrote %s (%zu of %d points)\n", file.c_str(), shard.points.size(), total);
     return kExitOk;
   }
+  // the kept points read back from their records, the new ones from memory: the records hold
+  // every number at full precision, so the outputs are the bytes of a one-go run
+  for (PointResult& p : kept) shard.points.push_back(std::move(p));
+  std::sort(shard.points.begin(), shard.points.end(),
+            [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
   // a one-go run is the single shard of one: the same merge as shards get
-  return writeSweep(mergeShards({shard}, {"(local run)"}), out, !args.no_plots);
+  const int rc = writeSweep(mergeShards({shard}, {"(local run)"}), out, !args.no_plots);
+  return interrupted() ? reportInterrupted("while writing the outputs") : rc;
 }
 
 int sweepMerge(const SweepArgs& args) {

@@ -70,26 +70,34 @@ std::string describePoint(const SweepPoint& point) {
 
 std::vector<PointResult> runPoints(const Grid& grid, const CompiledScene& scene,
                                    const std::vector<int>& indices, int jobs,
-                                   SweepProgress& progress) {
+                                   SweepProgress& progress, const PoolHooks& hooks) {
   std::vector<PointResult> results(indices.size());
+  std::vector<char> finished(indices.size(), 0);  // char, not bool: one slot per worker write
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex lock;  // guards the counters, the first error and the progress line
   int done = 0, unstable = 0;
   std::string first_error;
+  const auto stopRequested = [&] { return hooks.stop && hooks.stop->load(); };
+  RunOptions options;
+  options.stop = hooks.stop;
 
   auto worker = [&] {
-    for (std::size_t k = next++; k < indices.size() && !stop; k = next++) {
+    for (std::size_t k = next++; k < indices.size() && !stop && !stopRequested(); k = next++) {
       const SweepPoint& point = grid.points.at(static_cast<std::size_t>(indices[k]));
       Scenario scenario = point.scenario;  // the worker's own copy, pointed at the MJB
       scenario.scene_path = scene.mjbPath();
       try {
         // each slot is written by exactly one worker: no lock needed for results[k]
-        results[k] = resultOf(point, runScenario(scenario));
+        const RunResult run = runScenario(scenario, options);
+        if (run.interrupted) return;
+        results[k] = resultOf(point, run);
         if (grid.stability) {
           results[k].modes =
               leastDampedModes(scenario, *grid.stability, results[k].stability_detail);
         }
+        if (hooks.finished) hooks.finished(results[k]);
+        finished[k] = 1;
       } catch (const std::exception& e) {
         const std::lock_guard<std::mutex> guard(lock);
         if (first_error.empty()) first_error = describePoint(point) + ": " + e.what();
@@ -109,6 +117,13 @@ std::vector<PointResult> runPoints(const Grid& grid, const CompiledScene& scene,
   for (std::thread& t : pool) t.join();
   progress.finish(done, unstable);
   if (!first_error.empty()) throw PointError(first_error);
+  if (stopRequested()) {
+    std::vector<PointResult> kept;
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      if (finished[k]) kept.push_back(std::move(results[k]));
+    }
+    return kept;
+  }
   return results;
 }
 

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <regex>
 
 #include "../phase_metrics_json.hpp"
+#include "aerobull/scenarios/outputs.hpp"
 #include "modes_json.hpp"
 
 namespace aerobull::scenarios::sweep {
@@ -256,6 +258,54 @@ SweepResults mergeShards(const std::vector<std::string>& dirs) {
     }
   }
   return mergeShards(shards, origins);
+}
+
+std::string headerDifference(const SweepHeader& grid, const SweepHeader& record) {
+  const ordered_json a = headerJson(grid), b = headerJson(record);
+  for (const auto& [key, value] : a.items()) {
+    if (b.at(key) != value) {
+      return "its " + key + " is " + b.at(key).dump() + ", the grid's " + value.dump();
+    }
+  }
+  return "";
+}
+
+void writePointRecord(const std::string& dir, const SweepHeader& header, const PointResult& point) {
+  const Shard record{header, point.index, header.points_total, {point}};
+  writeFileAtomically((fs::path(dir) / shardFileName(point.index, header.points_total)).string(),
+                      shardJson(record));
+}
+
+std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header) {
+  static const std::regex kName(R"(shard-\d+-of-\d+\.json)");
+  static const std::regex kTemporary(R"(\.shard-\d+-of-\d+\.json\.tmp\d+)");
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (std::regex_match(name, kName)) files.push_back(e.path());
+    if (std::regex_match(name, kTemporary)) fs::remove(e.path(), ec);
+  }
+  std::sort(files.begin(), files.end());
+  std::map<int, PointResult> by_index;
+  for (const fs::path& f : files) {
+    Shard record = loadShard(f.string());
+    const std::string difference = headerDifference(header, record.header);
+    if (!difference.empty()) {
+      throw MergeError({f.string() + ": made by another sweep: " + difference +
+                        " (allowed: --resume with the grid that made it, or another --out)"});
+    }
+    if (record.shards != header.points_total || record.points.size() != 1 ||
+        record.points.front().index != record.shard ||
+        f.filename() != shardFileName(record.shard, record.shards)) {
+      throw MergeError({f.string() + ": not a point record (allowed: one point, shard-I-of-N.json "
+                                     "with I its index and N the grid's point count)"});
+    }
+    by_index[record.shard] = std::move(record.points.front());
+  }
+  std::vector<PointResult> out;
+  for (auto& [index, point] : by_index) out.push_back(std::move(point));
+  return out;
 }
 
 }  // namespace aerobull::scenarios::sweep

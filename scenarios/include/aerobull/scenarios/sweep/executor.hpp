@@ -3,6 +3,8 @@
 // seed fixed by the grid (pointSeed), so results do not depend on the job count or the order.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,11 +43,22 @@ class CompiledScene {
 /// "point 17 (delta_p_m=0.6, l_m=0.12)": how messages name a point.
 std::string describePoint(const SweepPoint& point);
 
+/// What a caller may add to a pool run (an interruptible, resumable sweep).
+struct PoolHooks {
+  /// Polled by each point's run after every step and by the pool before every point (a signal
+  /// handler sets it): once true the pool stops and the points still running are dropped.
+  const std::atomic<bool>* stop = nullptr;
+  /// Called on the worker's thread as soon as a point has finished (several threads may be in
+  /// it at once): writes the point's record. What it throws fails the point.
+  std::function<void(const PointResult&)> finished;
+};
+
 /// Runs grid.points[i] for each i of `indices` on `jobs` threads (>= 1) and returns their
-/// results in the order of `indices`. Throws PointError (naming the point) when a point could
-/// not run; unstable points are results, not errors.
+/// results in the order of `indices`; when hooks.stop ended the pool early, only the points
+/// that finished (still in that order). Throws PointError (naming the point) when a point
+/// could not run; unstable points are results, not errors.
 std::vector<PointResult> runPoints(const Grid& grid, const CompiledScene& scene,
                                    const std::vector<int>& indices, int jobs,
-                                   SweepProgress& progress);
+                                   SweepProgress& progress, const PoolHooks& hooks = {});
 
 }  // namespace aerobull::scenarios::sweep

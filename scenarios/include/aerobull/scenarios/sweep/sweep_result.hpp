@@ -90,4 +90,19 @@ SweepResults mergeShards(const std::vector<std::string>& dirs);
 /// The same from shards in memory (a one-go local run is one shard of one).
 SweepResults mergeShards(const std::vector<Shard>& shards, const std::vector<std::string>& origins);
 
+/// The first field in which a record's header differs from the grid's, as `its seed is 12, the
+/// grid's 11`; empty when they are the same sweep.
+std::string headerDifference(const SweepHeader& grid, const SweepHeader& record);
+
+/// A local sweep keeps each finished point as a record in this folder of its output folder, so
+/// that `--resume` computes only the points that are missing.
+inline constexpr const char* kPointRecordsFolder = "points";
+/// Writes one finished point atomically as its own shard: shard `index` of `points_total`
+/// (shard-I-of-N.json, so `sweep merge` reads a full folder of records too).
+void writePointRecord(const std::string& dir, const SweepHeader& header, const PointResult& point);
+/// The records in `dir` (none when it does not exist), ordered by index; removes the temporary
+/// files of records a SIGKILL interrupted. Throws MergeError in one line naming the file and
+/// what differs when a record was made by another sweep than `header`'s, or is malformed.
+std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header);
+
 }  // namespace aerobull::scenarios::sweep

@@ -3,6 +3,7 @@
 // pseudo-terminals to the emulators. Prints the flight and the loop timing statistics.
 // With --dds: the PX4 stand-in of a two-process SITL instead (px4_standin.hpp): the plant and the
 // emulators behind PX4's DDS topics, the loop left to `aerobull companion SCENARIO --dds`.
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rig_errors.hpp"
 #ifdef AEROBULL_WITH_HW
 #include "aerobull/hw/dynamixel_error.hpp"
@@ -28,6 +30,14 @@ namespace aerobull::app {
 
 #ifdef AEROBULL_WITH_HW
 namespace {
+
+/// The one line of an interrupted SITL run. It writes no files; the summary of the cycles run
+/// until then is on stdout.
+int reportInterruptedSitl(const char* command, double loop_s, double duration_s) {
+  std::fprintf(stderr, "%s: interrupted (%s) after %.1f s of %.1f s; nothing written\n", command,
+               interruptName(), loop_s, duration_s);
+  return interruptExitCode();
+}
 
 /// Relative slack when checking that the control period is a whole number of physics steps
 /// (the plant uses the same).
@@ -65,6 +75,13 @@ bool validate(const SitlArgs& args, const scenarios::Scenario& scenario) {
 }
 
 #ifdef AEROBULL_WITH_DDS
+/// The running stand-in, for SIGINT / SIGTERM: they end its loop after the current cycle.
+std::atomic<scenarios::sitl::Px4StandIn*> g_running_stand_in{nullptr};
+
+void stopRunningStandIn() {
+  if (auto* stand_in = g_running_stand_in.load()) stand_in->requestStop();
+}
+
 /// The PX4 stand-in: prints the servo ptys and the companion's command line, then serves the
 /// DDS topics for the duration.
 int runStandIn(const SitlArgs& args, const scenarios::Scenario& scenario,
@@ -94,8 +111,19 @@ int runStandIn(const SitlArgs& args, const scenarios::Scenario& scenario,
         scenario_arg.c_str(), args.domain_id, stand_in.tiltPort().c_str(),
         stand_in.platePort().c_str());
     std::fflush(stdout);
-    const scenarios::sitl::StandInResult result = stand_in.run(duration_s);
+    g_running_stand_in.store(&stand_in);
+    scenarios::sitl::StandInResult result;
+    {
+      const InterruptHandlers interrupt_handlers(stopRunningStandIn);
+      result = stand_in.run(duration_s);
+    }
+    g_running_stand_in.store(nullptr);
     std::printf("%s", result.summary().c_str());
+    std::fflush(stdout);
+    if (interrupted()) {
+      return reportInterruptedSitl("aerobull sitl --dds",
+                                   static_cast<double>(result.cycles) / args.rate_Hz, duration_s);
+    }
     return result.simulation_error.empty() ? kExitOk : kExitUnstable;
   } catch (const std::exception& e) {
     std::cerr << "aerobull sitl --dds: " << sim::oneLine(e.what()) << "\n";
@@ -138,14 +166,24 @@ int runSitl(const Paths& paths, const SitlArgs& args) {
               duration_s, args.rate_Hz, args.hover ? "hover" : "the scenario's phases");
   std::fflush(stdout);
 
+  // SIGINT / SIGTERM end the loop after the cycle that sees them
+  options.on_cycle = [](const hw::CycleRecord&, scenarios::sitl::SitlRig& rig) {
+    if (interrupted()) rig.loop().requestStop();
+  };
+  const InterruptHandlers interrupt_handlers;
   scenarios::sitl::SitlResult result;
   try {
     scenarios::sitl::SitlRig rig(scenario, options);
     result = rig.run(duration_s);
   } catch (const std::exception&) {
-    return reportRigFailure("aerobull sitl");
+    if (!interrupted()) return reportRigFailure("aerobull sitl");
+    return reportInterruptedSitl("aerobull sitl", 0.0, duration_s);
   }
   std::printf("%s", result.summary().c_str());
+  std::fflush(stdout);
+  if (interrupted()) {
+    return reportInterruptedSitl("aerobull sitl", result.loop.duration_s, duration_s);
+  }
   return result.ok() ? kExitOk : kExitUnstable;
 }
 

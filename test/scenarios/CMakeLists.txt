@@ -10,6 +10,9 @@ if(TARGET aerobull)
   add_test(NAME aerobull_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
            $<TARGET_FILE:aerobull> ${PROJECT_SOURCE_DIR})
   set_tests_properties(aerobull_cli PROPERTIES LABELS fast TIMEOUT 120)
+  add_test(NAME aerobull_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh
+           $<TARGET_FILE:aerobull> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(aerobull_interrupt PROPERTIES LABELS fast TIMEOUT 120)
   if(TARGET aerobull_render)
     add_test(NAME aerobull_cli_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
              $<TARGET_FILE:aerobull> ${PROJECT_SOURCE_DIR})

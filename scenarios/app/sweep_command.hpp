@@ -38,6 +38,9 @@ struct SweepArgs {
 /// as one line and returns nullopt on invalid input.
 std::optional<scenarios::sweep::Grid> loadSweepGrid(const Paths& paths, const SweepArgs& args);
 
+/// Whether two paths name the same folder ("out/" and "out" do).
+bool sameFolder(const std::string& a, const std::string& b);
+
 /// The job count --jobs asks for (0: hardware threads).
 int sweepJobs(const SweepArgs& args);
 

@@ -46,11 +46,6 @@ std::optional<ShardSpec> parseShard(const std::string& text) {
 
 bool progressWanted(bool forced) { return forced || isatty(STDERR_FILENO); }
 
-bool sameFolder(const std::string& a, const std::string& b) {
-  // the trailing "x" makes "out/" and "out" the same folder
-  return (fs::absolute(a) / "x").lexically_normal() == (fs::absolute(b) / "x").lexically_normal();
-}
-
 // CPU time of the whole process (every worker thread) [s]
 double cpuSeconds() {
   rusage u{};
@@ -67,6 +62,11 @@ void printFactors(const SweepResults& results) {
 }
 
 }  // namespace
+
+bool sameFolder(const std::string& a, const std::string& b) {
+  // the trailing "x" makes "out/" and "out" the same folder
+  return (fs::absolute(a) / "x").lexically_normal() == (fs::absolute(b) / "x").lexically_normal();
+}
 
 int sweepJobs(const SweepArgs& args) {
   if (args.jobs > 0) return args.jobs;

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "aerobull/scenarios/outputs.hpp"
+#include "aerobull/scenarios/sweep/executor.hpp"
 #include "aerobull/scenarios/sweep/slurm.hpp"
 #include "aerobull/scenarios/sweep/sweep_result.hpp"
 #include "sweep_command.hpp"
@@ -35,6 +36,56 @@ void removeStale(const std::string& dir, const std::regex& name) {
   }
 }
 
+// every task's shard merged into the sweep's outputs
+int mergeInto(const SlurmJob& job, bool plots) {
+  try {
+    return writeSweep(mergeShards(std::vector<std::string>{shardsDir(job)}), job.out_dir, plots);
+  } catch (const MergeError& e) {
+    for (const auto& m : e.messages()) std::cerr << m << "\n";
+    return kExitCouldNotRun;
+  }
+}
+
+// --resume: the tasks whose shard is missing from the sweep's shards/ folder. The shards there
+// must be this grid's and of job.shards; else one line naming the file, and nullopt.
+std::optional<std::vector<int>> missingTasks(const Grid& grid, const SlurmJob& job) {
+  if (!fs::is_directory(shardsDir(job))) {
+    std::cerr << "--resume: " << shardsDir(job)
+              << ": no such folder (allowed: the --out of an earlier --slurm run of this grid)\n";
+    return std::nullopt;
+  }
+  const SweepHeader header =
+      headerOf(grid, CompiledScene(grid.points.front().scenario.scene_path).hash());
+  static const std::regex kName(R"(shard-\d+-of-\d+\.json)");
+  std::vector<char> have(static_cast<std::size_t>(job.shards), 0);
+  for (const auto& entry : fs::directory_iterator(shardsDir(job))) {
+    const std::string file = entry.path().string();
+    if (!std::regex_match(entry.path().filename().string(), kName)) continue;
+    try {
+      const Shard shard = loadShard(file);
+      const std::string difference = headerDifference(header, shard.header);
+      if (!difference.empty()) {
+        throw MergeError({file + ": made by another sweep: " + difference +
+                          " (allowed: --resume with the grid that made it, or another --out)"});
+      }
+      if (shard.shards != job.shards || shard.shard < 0 || shard.shard >= shard.shards) {
+        throw MergeError({file + ": a shard of " + std::to_string(shard.shards) +
+                          ", not of --shards " + std::to_string(job.shards) +
+                          " (allowed: the --shards of the first submission)"});
+      }
+      have[static_cast<std::size_t>(shard.shard)] = 1;
+    } catch (const MergeError& e) {
+      for (const auto& m : e.messages()) std::cerr << m << "\n";
+      return std::nullopt;
+    }
+  }
+  std::vector<int> missing;
+  for (int task = 0; task < job.shards; ++task) {
+    if (!have[static_cast<std::size_t>(task)]) missing.push_back(task);
+  }
+  return missing;
+}
+
 }  // namespace
 
 int sweepSlurm(const Paths& paths, const SweepArgs& args) {
@@ -50,7 +101,15 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
   job.models_dir = absolute(paths.models_dir);
   job.scenarios_dir = absolute(paths.scenarios_dir);
   job.grid_path = absolute(args.grid);
-  job.out_dir = absolute(args.out_dir.empty() ? "out/sweeps/" + grid->name : args.out_dir);
+  const bool resume = !args.resume.empty();
+  if (resume && !args.out_dir.empty() && !sameFolder(args.out_dir, args.resume)) {
+    std::cerr << "--resume: " << args.resume << " is not --out " << args.out_dir
+              << " (allowed: --resume DIR alone: DIR is the output folder)\n";
+    return kExitInvalidInput;
+  }
+  job.out_dir = absolute(resume                 ? args.resume
+                         : args.out_dir.empty() ? "out/sweeps/" + grid->name
+                                                : args.out_dir);
   job.job_name = grid->name;
   const int points = static_cast<int>(grid->points.size());
   job.shards = args.shards > 0 ? args.shards : std::min(points, kDefaultSlurmShards);
@@ -63,6 +122,24 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
                  "are not shell-quoted)\n";
     return kExitInvalidInput;
   }
+  if (resume) {
+    // each task's shard is its record: resubmit only the tasks that left none
+    std::optional<std::vector<int>> missing;
+    try {
+      missing = missingTasks(*grid, job);
+    } catch (const std::exception& e) {
+      std::cerr << "aerobull sweep: " << e.what() << "\n";
+      return kExitCouldNotRun;
+    }
+    if (!missing) return kExitInvalidInput;
+    if (missing->empty()) {
+      std::printf("every shard of %s is in %s/: nothing to submit\n", grid->name.c_str(),
+                  shardsDir(job).c_str());
+      if (args.dry_run) return kExitOk;
+      return mergeInto(job, !args.no_plots);
+    }
+    job.tasks = *missing;
+  }
   const std::string script = sbatchScript(job);
   if (args.dry_run) {
     std::cout << script;
@@ -71,8 +148,10 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
 
   // the folders the tasks write into must exist before they start
   if (!makeOutputDir(shardsDir(job)) || !makeOutputDir(logsDir(job))) return kExitCouldNotRun;
-  removeStale(shardsDir(job), std::regex(R"(shard-\d+-of-\d+\.json)"));
-  removeStale(logsDir(job), std::regex(R"(task-\d+\.log)"));
+  if (!resume) {
+    removeStale(shardsDir(job), std::regex(R"(shard-\d+-of-\d+\.json)"));
+    removeStale(logsDir(job), std::regex(R"(task-\d+\.log)"));
+  }
   const std::string script_path = (fs::path(logsDir(job)) / "sweep.sbatch").string();
   std::string job_id;
   try {
@@ -85,8 +164,15 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
     std::cerr << "aerobull sweep: " << e.what() << "\n";
     return kExitCouldNotRun;
   }
-  std::printf("submitted Slurm job %s: %d array tasks of %s, logs in %s/\n", job_id.c_str(),
-              job.shards, grid->name.c_str(), logsDir(job).c_str());
+  if (job.tasks.empty()) {
+    std::printf("submitted Slurm job %s: %d array tasks of %s, logs in %s/\n", job_id.c_str(),
+                job.shards, grid->name.c_str(), logsDir(job).c_str());
+  } else {
+    std::printf(
+        "submitted Slurm job %s: the %zu of %d array tasks of %s whose shards are missing, "
+        "logs in %s/\n",
+        job_id.c_str(), job.tasks.size(), job.shards, grid->name.c_str(), logsDir(job).c_str());
+  }
   if (!args.wait) {
     std::printf("when it has finished: aerobull sweep merge %s --out %s\n", shardsDir(job).c_str(),
                 job.out_dir.c_str());
@@ -130,13 +216,7 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
     for (const auto& f : failures) std::cerr << f << "\n";
     return kExitCouldNotRun;
   }
-  try {
-    return writeSweep(mergeShards(std::vector<std::string>{shardsDir(job)}), job.out_dir,
-                      !args.no_plots);
-  } catch (const MergeError& e) {
-    for (const auto& m : e.messages()) std::cerr << m << "\n";
-    return kExitCouldNotRun;
-  }
+  return mergeInto(job, !args.no_plots);
 }
 
 }  // namespace aerobull::app

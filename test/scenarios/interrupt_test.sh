@@ -160,6 +160,18 @@ same_outputs "$tmp/int_sweep" && ok "--resume: $(echo $finals) byte-identical to
   bad "--resume: outputs differ from the one-go run"
 [[ -z $(leftovers "$tmp/int_sweep") ]] && ok "--resume: no temporary files" || bad "--resume: left $(leftovers "$tmp/int_sweep")"
 
+# --- --slurm --resume: the per-point records are the shards of an N-point array; with tasks 1
+# and 3 missing, only those are submitted (--dry-run: the script, nothing written)
+mkdir -p "$tmp/resub/shards"
+for i in 0 2 4; do cp "$tmp/ref_sweep/points/shard-$i-of-5.json" "$tmp/resub/shards/"; done
+"$bin" sweep "$grids/tiny_grid.yaml" --slurm --dry-run --shards 5 --resume "$tmp/resub" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && grep -qx '#SBATCH --array=1,3' "$tmp/o" && grep -qF -- '--shard "${SLURM_ARRAY_TASK_ID}/5"' "$tmp/o" &&
+  ok "--slurm --resume submits only the tasks whose shards are missing (1,3 of 5)" ||
+  { bad "--slurm --resume --dry-run (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
+"$bin" sweep "$grids/tiny_grid.yaml" --slurm --dry-run --shards 4 --resume "$tmp/resub" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 2 && $(wc -l <"$tmp/e") == 1 ]] && grep -q 'shard-[0-9]-of-5.json: a shard of 5, not of --shards 4' "$tmp/e" &&
+  ok "--slurm --resume with another --shards: exit 2, one line" || { bad "--slurm --resume --shards 4 (rc $rc)"; cat "$tmp/e"; }
+
 # --- SIGKILL at seeded random moments: as it was, or complete ---------------------------------
 # kill times: fractions 0 .. 1.25 of the reference's wall time, from a fixed seed (this one puts
 # the kills of `run` in the simulation, in the plotting and after the end)

@@ -46,6 +46,14 @@ std::string field(const std::string& record, const std::string& key) {
   return record.substr(start, record.find(' ', start) - start);
 }
 
+// sbatch --array: "0-7", or the tasks listed ("1,4")
+std::string arrayOf(const SlurmJob& job) {
+  if (job.tasks.empty()) return "0-" + std::to_string(job.shards - 1);
+  std::string out;
+  for (int t : job.tasks) out += (out.empty() ? "" : ",") + std::to_string(t);
+  return out;
+}
+
 }  // namespace
 
 std::string shardsDir(const SlurmJob& job) { return (fs::path(job.out_dir) / "shards").string(); }
@@ -65,7 +73,7 @@ std::string sbatchScript(const SlurmJob& job) {
   s << "#!/bin/bash\n"
     << "# written by aerobull sweep --slurm: one array task per shard of " << job.grid_path << "\n"
     << "#SBATCH --job-name=aerobull-sweep-" << jobNameOf(job.job_name) << "\n"
-    << "#SBATCH --array=0-" << job.shards - 1 << "\n"
+    << "#SBATCH --array=" << arrayOf(job) << "\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --cpus-per-task=" << job.cpus_per_task
     << "\n"
@@ -77,7 +85,7 @@ std::string sbatchScript(const SlurmJob& job) {
     << "exec " << shellQuote(job.executable) << " --models " << shellQuote(job.models_dir)
     << " --scenarios " << shellQuote(job.scenarios_dir) << " sweep " << shellQuote(job.grid_path)
     << " --yes --jobs \"${SLURM_CPUS_PER_TASK:-1}\" \\\n"
-    << "  --shard \"${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}\" --out "
+    << "  --shard \"${SLURM_ARRAY_TASK_ID}/" << job.shards << "\" --out "
     << shellQuote(shardsDir(job)) << "\n";
   return s.str();
 }

@@ -106,6 +106,13 @@ cmp -s "$tmp/slurm/sweep.json" "$tmp/local/sweep.json" && ok "Slurm sweep.json b
   || bad "Slurm sweep.json differs from local"
 [[ -s $tmp/slurm/force_map.png ]] && ok "maps written after the merge" || bad "no maps"
 
+# a task that left no shard (as a failed one): --resume resubmits it alone, then merges
+rm "$tmp/slurm/shards/shard-1-of-3.json" "$tmp/slurm/sweep.csv"
+"$bin" sweep "$data/tiny_grid.yaml" --slurm --wait --shards 3 --time 00:05:00 --partition test \
+  --resume "$tmp/slurm" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && grep -q 'the 1 of 3 array tasks' "$tmp/o" && cmp -s "$tmp/slurm/sweep.csv" "$tmp/local/sweep.csv" \
+  && ok "--resume resubmits only the missing task; sweep.csv byte-identical" || { bad "--resume (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
+
 # a task that cannot run (its scene does not compile where the tasks look): named with its log
 mkdir -p "$tmp/badmodels/scenes"
 echo '<mujoco><worldbody><geom type="nonsense"/></worldbody></mujoco>' >"$tmp/badmodels/scenes/pushing.xml"

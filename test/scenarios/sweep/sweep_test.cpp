@@ -253,10 +253,14 @@ TEST(SlurmScript, OneArrayTaskPerShardMappedToShardFlag) {
        {"#SBATCH --array=0-7\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --partition=short\n",
         "#SBATCH --time=00:10:00\n", "#SBATCH --job-name=aerobull-sweep-push_map\n",
         "#SBATCH --output=/o/slurm/task-%a.log\n",
-        "--shard \"${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}\" --out '/o/shards'\n",
+        "--shard \"${SLURM_ARRAY_TASK_ID}/8\" --out '/o/shards'\n",
         "exec '/opt/aero bull/aerobull' --models '/m' --scenarios '/s' sweep '/g/it'\\''s.yaml'"}) {
     EXPECT_NE(s.find(line), std::string::npos) << "missing: " << line << "\nin:\n" << s;
   }
+  // resubmitting the tasks whose shards are missing: still shards of 8
+  job.tasks = {1, 6};
+  EXPECT_NE(sbatchScript(job).find("#SBATCH --array=1,6\n"), std::string::npos);
+  EXPECT_NE(sbatchScript(job).find("--shard \"${SLURM_ARRAY_TASK_ID}/8\""), std::string::npos);
   job.partition.clear();
   job.time.clear();
   EXPECT_EQ(sbatchScript(job).find("--partition"), std::string::npos);

@@ -24,7 +24,9 @@ struct SlurmJob {
   std::string grid_path;
   std::string out_dir;  ///< the sweep's folder: shards/ and slurm/ go inside
   std::string job_name;
-  int shards = 1;         ///< array tasks
+  int shards = 1;  ///< array tasks
+  /// The tasks to submit (those whose shard is missing, for --resume); empty: 0 .. shards - 1.
+  std::vector<int> tasks;
   int cpus_per_task = 1;  ///< each task runs --jobs SLURM_CPUS_PER_TASK
   std::string partition;  ///< empty: the cluster's default
   std::string time;       ///< per task, sbatch --time syntax; empty: the partition's default
@@ -38,8 +40,9 @@ std::string taskLog(const SlurmJob& job, int task);
 /// Quotes text for a POSIX shell: 'text', with ' written as '\''.
 std::string shellQuote(const std::string& text);
 
-/// The sbatch script: #SBATCH lines (array 0..shards-1, output, cpus, partition, time), then
-/// the task's aerobull command with --shard ${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}.
+/// The sbatch script: #SBATCH lines (array 0..shards-1 or the listed tasks, output, cpus,
+/// partition, time), then the task's aerobull command with --shard ${SLURM_ARRAY_TASK_ID}/N
+/// (N written out: an array of a few resubmitted tasks still runs shards of N).
 std::string sbatchScript(const SlurmJob& job);
 
 /// Submits script_path with `sbatch --parsable`; returns the job id. Throws SlurmError when

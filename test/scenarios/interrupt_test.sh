@@ -173,9 +173,10 @@ for i in 0 2 4; do cp "$tmp/ref_sweep/points/shard-$i-of-5.json" "$tmp/resub/sha
   ok "--slurm --resume with another --shards: exit 2, one line" || { bad "--slurm --resume --shards 4 (rc $rc)"; cat "$tmp/e"; }
 
 # --- SIGKILL at seeded random moments: as it was, or complete ---------------------------------
-# kill times: fractions 0 .. 1.25 of the reference's wall time, from a fixed seed (this one puts
-# the kills of `run` in the simulation, in the plotting and after the end)
-RANDOM=12
+# kill times: fractions 0 .. 1.25 of the reference's wall time, from a fixed seed; this one
+# gives 0.115, 0.631 and 1.170 for `run` (in the simulation, in the plotting, after the end) and
+# 0.425 and 0.788 for `sweep` (while the points run, while the maps are drawn)
+RANDOM=307
 kill_after() {  # pid, reference wall time [ms]: sleeps a seeded fraction of it, then SIGKILL
   local delay_ms=$(($2 * (RANDOM % 1250) / 1000))
   sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"

@@ -44,6 +44,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   controller::Controller ctrl(scenario.controller);
   ReferenceGenerator references(scenario, plant.eeReach_m());
   FailureMonitor monitor(options.failure);
+  const StabilityRule stability = options.stability.value_or(stabilityRuleFor(scenario));
   const double dt = plant.controlPeriod_s();
   ProgressLine progress(options.progress, scenario.name, scenario.duration_s());
   const auto wall_start = std::chrono::steady_clock::now();
@@ -81,14 +82,14 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     const Failure failure = monitor.failure();
     record.failure_detail = monitor.detail();
     record.phases.push_back(computePhaseMetrics(scenario, k, record.samples, phase_start_s, failure,
-                                                failure == Failure::kNone, options.stability));
+                                                failure == Failure::kNone, stability));
     phase_start_s += steps * dt;
     if (options.stop_after_s && plant.time_s() >= *options.stop_after_s) break;
     if (failure != Failure::kNone) {
       record.failure = failure;
       for (int rest = k + 1; rest < static_cast<int>(scenario.phases.size()); ++rest) {
         record.phases.push_back(computePhaseMetrics(scenario, rest, {}, phase_start_s,
-                                                    Failure::kNone, false, options.stability));
+                                                    Failure::kNone, false, stability));
       }
       break;
     }

@@ -57,6 +57,13 @@ void EstimatorModel::reset(const controller::State& state, std::uint64_t seed) {
   v_filtered_W_ = state.v_WB_W;
 }
 
+double velocityNoiseStd_m_s(const EstimatorParams& params) {
+  if (!params.mocap_velocity) return params.velocity_noise_m_s;
+  const double f_Hz = params.mocap_rate_Hz;
+  const double a = std::exp(-2.0 * kPi * params.velocity_filter_cutoff_Hz / f_Hz);
+  return params.position_noise_m * f_Hz * (1.0 - a) * std::sqrt(2.0 / (1.0 + a));
+}
+
 void EstimatorModel::push(const controller::State& state) {
   head_ = (head_ + 1) % static_cast<int>(history_.size());
   history_[static_cast<std::size_t>(head_)] =

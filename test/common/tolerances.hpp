@@ -202,4 +202,9 @@ inline constexpr double kEnvelopeGrowthRelTol = 0.20;
 /// difference; 1 % is far above the 1e-4 seen in contact.
 inline constexpr double kStepSizeAgreementRelTol = 0.01;
 
+/// Sample std of the mocap velocity's noise over 20000 samples vs its closed form
+/// (sim::velocityNoiseStd_m_s): the std of a sample std is ~1 / sqrt(2 n) = 0.5 % for independent
+/// samples, about twice that for the low-pass's correlated ones; 5 % is > 4 of those.
+inline constexpr double kNoiseStdRelTol = 0.05;
+
 }  // namespace aerobull::test

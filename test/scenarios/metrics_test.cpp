@@ -64,7 +64,7 @@ TEST(Metrics, OscillationLostContactAndFailuresAreUnstable) {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt = 0.004;                          // 250 Hz, as the runner
 constexpr double kSettle = 4.0;                        // pushScenario()'s settle_s
-constexpr double kNoiseStd = 0.05;                     // kForceNoiseStdShippedModelN
+constexpr double kNoiseStd = 0.05;                     // kForceNoiseStdIdealPlantN
 constexpr double kFreqTolHz = 0.02;                    // 6 s window, refined FFT peak
 constexpr double kNoisePeakExcessMax = 4 * kNoiseStd;  // noise's part of a half p-p, N = 1500
 constexpr double kGrowthTolPerS = 0.03;                // log-fit of ~24 peaks
@@ -120,8 +120,8 @@ TEST(PhaseOscillation, FlatNoisyForceIsStable) {
 }
 
 TEST(PhaseOscillation, PitchAndYawOscillationsEnterTheVerdictAgainstTheAttitudeNoise) {
-  // flat force; the attitude threshold is 6 x 0.1 deg (kAttitudeNoiseStdShippedModelDeg)
-  const double threshold_deg = 6 * kAttitudeNoiseStdShippedModelDeg;
+  // flat force; the attitude threshold is 6 x 0.1 deg (kAttitudeNoiseStdDeg)
+  const double threshold_deg = 6 * kAttitudeNoiseStdDeg;
   const auto with = [](std::size_t axis, double amplitude_deg, double growth_per_s) {
     auto v = phaseSamples([](double) { return 13.0; }, true);
     for (Sample& s : v) {

@@ -1,8 +1,14 @@
-// The runner end to end on a short push: determinism, contact physics, failure reporting.
+// The runner end to end on a short push: determinism, contact physics, failure reporting; the
+// verdict's sensor noise it derives from the scenario's estimator (verdict_noise.hpp), by hand:
+// the impedance controller's F = K_x e + D_x de/dt applied to the estimate's noise.
 #include "aerobull/scenarios/runner.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "../common/tolerances.hpp"
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 
@@ -11,6 +17,7 @@ namespace {
 
 const std::string kModels = std::string(AEROBULL_SOURCE_DIR) + "/models";
 const std::string kData = std::string(AEROBULL_SOURCE_DIR) + "/test/scenarios/data";
+const std::string kScenarios = std::string(AEROBULL_SOURCE_DIR) + "/scenarios";
 
 TEST(Runner, SameSeedGivesByteIdenticalTimeseries) {
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
@@ -51,6 +58,34 @@ TEST(Runner, FlipIsDetectedAndEndsTheRun) {
   EXPECT_EQ(r.record.phases[0].verdict, "flip");
   EXPECT_FALSE(r.record.phases[1].completed);
   EXPECT_LT(r.record.samples.size(), static_cast<std::size_t>(2.0 / 0.004));
+}
+
+TEST(VerdictNoise, IdealEstimatorCommandsTheImpedanceGainsTimesItsNoise) {
+  // plant: {base: ideal}: 0.5 mm and 0.01 m/s of white noise, K_x 22 N/m, D_x 10 N s/m
+  const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  const StabilityRule rule = stabilityRuleFor(s);
+  EXPECT_NEAR(rule.force_noise_std_N, std::hypot(22.0 * 0.0005, 10.0 * 0.01), test::kClosedFormTol);
+  EXPECT_NEAR(rule.attitude_noise_std_deg, 0.0017 * 180.0 / controller::kPi, test::kClosedFormTol);
+}
+
+TEST(VerdictNoise, ShippedMocapPathHasTheDifferencedNoiseAndNoiseOffChangesNothing) {
+  // the shipped plant (models/plant.yaml): mocap at 120 Hz, velocity low-passed at 20 Hz
+  Scenario s = loadScenario(kScenarios + "/case1.yaml", kModels);
+  const double a = std::exp(-2.0 * controller::kPi * 20.0 / 120.0);
+  const double sigma_v_m_s = 0.0005 * 120.0 * (1.0 - a) * std::sqrt(2.0 / (1.0 + a));
+  const StabilityRule rule = stabilityRuleFor(s);
+  EXPECT_NEAR(rule.force_noise_std_N, std::hypot(22.0 * 0.0005, 10.0 * sigma_v_m_s),
+              test::kClosedFormTol);
+  EXPECT_GT(
+      rule.force_noise_std_N,
+      4.0 * stabilityRuleFor(loadScenario(kData + "/short_push.yaml", kModels)).force_noise_std_N);
+  // the sensors' noise, not the run's: a noise-free run is judged by the same rule
+  s.plant.estimator_noise = false;
+  EXPECT_EQ(stabilityRuleFor(s).force_noise_std_N, rule.force_noise_std_N);
+  // and the rest of the rule is the caller's
+  StabilityRule base;
+  base.attitude_error_max_deg = 5.0;
+  EXPECT_EQ(stabilityRuleFor(s, base).attitude_error_max_deg, 5.0);
 }
 
 }  // namespace

@@ -186,6 +186,36 @@ TEST(MocapVelocity, MatchesTheDiscreteTransferFunction) {
   EXPECT_GT(std::abs(std::arg(H / std::complex<double>(0.0, w_rad_s))), 0.1);
 }
 
+TEST(MocapVelocity, NoiseStdIsTheDifferencedAndFilteredPositionNoise) {
+  EstimatorParams params;
+  params.latency_enabled = false;
+  params.mocap_velocity = true;
+  params.mocap_rate_Hz = 125.0;  // 8 physics steps: the sample spacing is exact
+  params.velocity_filter_cutoff_Hz = 20.0;
+  params.position_noise_m = 0.0005;
+  EstimatorModel estimator;
+  estimator.configure(params, kDt_s);
+  const controller::State at_rest;
+  estimator.reset(at_rest, 7);
+  constexpr int kSamples = 20000;
+  double sum = 0.0, sum_sq = 0.0;
+  for (int n = 1; n <= 8 * kSamples; ++n) {
+    estimator.push(at_rest);
+    if (n % 8 != 0) continue;
+    const double v = estimator.estimate(0.0, 0.0).v_WB_W.x();
+    sum += v;
+    sum_sq += v * v;
+  }
+  const double mean = sum / kSamples;
+  const double std_m_s = std::sqrt(sum_sq / kSamples - mean * mean);
+  const double expected_m_s = velocityNoiseStd_m_s(params);
+  // 0.5 mm at 125 Hz through 20 Hz: a = exp(-2 pi 20 / 125) = 0.366, 0.048 m/s
+  EXPECT_NEAR(std_m_s / expected_m_s, 1.0, aerobull::test::kNoiseStdRelTol);
+  // the delayed true velocity's noise is its own parameter
+  params.mocap_velocity = false;
+  EXPECT_EQ(velocityNoiseStd_m_s(params), params.velocity_noise_m_s);
+}
+
 TEST(MocapVelocity, HoldsThePoseBetweenSamplesAndRejectsRatesOutOfBounds) {
   EstimatorParams params;
   params.noise_enabled = false;

@@ -26,7 +26,7 @@ inline const std::vector<std::string>& goldenMetricNames() {
 /// ~1e-4 per metric for normal run-to-run scatter; the floors cover metrics whose scatter
 /// across 5 seeds happens to be ~0 (a deterministic phase would otherwise get a zero band):
 /// 0.25 N is ~2 % of the 13 N contact force, 0.01 is one percent of Omega_max, 0.05 N of
-/// amplitude is the force's noise std (kForceNoiseStdShippedModelN).
+/// amplitude is the ideal estimator's force noise std (kForceNoiseStdIdealPlantN).
 struct BandRule {
   double sigmas = 4.0;
   double floor_force_N = 0.25;

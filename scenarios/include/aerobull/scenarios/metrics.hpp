@@ -6,15 +6,16 @@
 
 namespace aerobull::scenarios {
 
-/// Standard deviation of the contact force that the estimator noise alone makes: the force std
-/// measured over the steady push phases of the shipped model (README results table, +- 0.05 N).
-/// The four-valued verdict's noise threshold is 6 x this (analysis/verdict.hpp).
-inline constexpr double kForceNoiseStdShippedModelN = 0.05;
-/// Attitude noise of the shipped estimator per axis [deg] (sim::EstimatorParams::
-/// attitude_noise_rad = 0.0017 rad): the pitch and yaw the controller flies are the estimate's,
-/// so an attitude motion of this size is one it cannot see. The verdict's pitch and yaw noise
-/// threshold is 6 x this, 0.6 deg; the shipped runs' pitch and yaw amplitudes are 0.02-0.23 deg.
-inline constexpr double kAttitudeNoiseStdShippedModelDeg = 0.1;
+/// The noise scales of a StabilityRule built without a scenario (the metrics' own tests). A run
+/// judges against its scenario's (verdict_noise.hpp: stabilityRuleFor, which the runner uses).
+/// Force: the std of the contact force that the ideal plant's estimator noise makes, measured
+/// over its steady push phases (+- 0.05 N). The four-valued verdict's noise threshold is 6 x the
+/// noise std (analysis/verdict.hpp).
+inline constexpr double kForceNoiseStdIdealPlantN = 0.05;
+/// Attitude noise of the estimator per axis [deg] (sim::EstimatorParams::attitude_noise_rad =
+/// 0.0017 rad): the pitch and yaw the controller flies are the estimate's, so an attitude motion
+/// of this size is one it cannot see. The verdict's pitch and yaw threshold is 6 x this, 0.6 deg.
+inline constexpr double kAttitudeNoiseStdDeg = 0.1;
 
 /// Thresholds of the stability verdict.
 struct StabilityRule {
@@ -25,10 +26,11 @@ struct StabilityRule {
   /// oscillation" as the paper describes Case 2 at delta_p = 0.6 m.
   double force_std_max_abs_N = 1.0;
   double force_std_max_rel = 0.15;
-  /// Sensor noise std of the force for the oscillation verdict (analysis::VerdictRule).
-  double force_noise_std_N = kForceNoiseStdShippedModelN;
+  /// Sensor noise std of the force for the oscillation verdict (analysis::VerdictRule); a run's
+  /// comes from its estimator (stabilityRuleFor).
+  double force_noise_std_N = kForceNoiseStdIdealPlantN;
   /// Sensor noise std of the measured pitch and yaw for the oscillation verdict.
-  double attitude_noise_std_deg = kAttitudeNoiseStdShippedModelDeg;
+  double attitude_noise_std_deg = kAttitudeNoiseStdDeg;
 };
 
 /// Metrics of phase `index` over samples with time >= phase start + settle_s.

@@ -13,6 +13,7 @@
 #include "aerobull/scenarios/run_record.hpp"
 #include "aerobull/scenarios/scenario.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
+#include "aerobull/scenarios/verdict_noise.hpp"
 #include "aerobull/sim/plant.hpp"
 
 namespace aerobull::scenarios {
@@ -28,7 +29,8 @@ struct RunOptions {
   /// Progress line on stderr every ~0.25 s of wall time (sim time, phase, real-time factor).
   bool progress = false;
   FailureRule failure;
-  StabilityRule stability;
+  /// Unset: the scenario's own, its sensor noise from its estimator (verdict_noise.hpp).
+  std::optional<StabilityRule> stability;
   /// Ends the run once the sim time reaches this [s] (a still at --at T needs no more).
   std::optional<double> stop_after_s;
 };

@@ -51,6 +51,14 @@ struct EstimatorParams {
   double velocity_filter_cutoff_Hz = 20.0;
 };
 
+/// Standard deviation [m/s] of the linear-velocity estimate's noise per world axis. The delayed
+/// true velocity: velocity_noise_m_s. The mocap path: white position noise sigma_p sampled at
+/// f = mocap_rate_Hz, differenced and low-passed with a = exp(-2 pi f_c / f), whose variance sums
+/// the squared weights (1 - a)^2 and (1 - a)^4 a^(2 j) (j >= 0) of the noise samples:
+/// sigma_p f (1 - a) sqrt(2 / (1 + a)) (0.047 m/s at 0.5 mm, 120 Hz, 20 Hz). The noise the
+/// sensors have, whether or not noise_enabled adds it to a run.
+double velocityNoiseStd_m_s(const EstimatorParams& params);
+
 /// Keeps the recent true states in a fixed ring buffer at the physics rate and returns the
 /// delayed, noisy estimate. Latencies are rounded to whole physics steps. The ring buffer is
 /// sized in configure(); push() and estimate() do not allocate.

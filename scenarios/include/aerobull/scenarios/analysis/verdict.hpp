@@ -10,8 +10,8 @@
 // grows faster than 0.1 /s (doubling in under 7 s). Otherwise it is *oscillating* when the
 // amplitude is above the noise threshold and the envelope is not decaying (growth rate
 // > -0.05 /s, i.e. a time constant longer than 20 s, longer than a phase's settled window).
-// Otherwise it is *stable*. The noise threshold is 6 x the signal's sensor noise std (0.05 N
-// for the contact force, 0.1 deg for pitch and yaw: scenarios/metrics.hpp): the half peak-to-peak
+// Otherwise it is *stable*. The noise threshold is 6 x the signal's sensor noise std (a run's
+// come from its estimator: scenarios/verdict_noise.hpp): the half peak-to-peak
 // of Gaussian noise is below its largest |sample|, about sqrt(2 ln N) = 4 std over N = 2500
 // samples, and beyond 6 std with probability 2e-9 per sample. An amplitude above the threshold
 // without a measurable envelope (no dominant frequency, or fewer than 3 peaks) is a transient, not
@@ -34,8 +34,8 @@ const char* verdictName(Verdict v);
 
 /// Thresholds of classify(); the defaults are the rule of this header's comment.
 struct VerdictRule {
-  /// Sensor noise standard deviation in the signal's unit (0.05 N: the contact force std the
-  /// README reports for the steady phases, estimator noise only).
+  /// Sensor noise standard deviation in the signal's unit (0.05 N: the contact force std of the
+  /// ideal plant's steady phases; a run's comes from its estimator, scenarios/verdict_noise.hpp).
   double noise_std = 0.05;
   /// Amplitudes above noise_factor x noise_std are an oscillation, not noise (see the rule).
   double noise_factor = 6.0;

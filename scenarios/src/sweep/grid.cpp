@@ -106,6 +106,7 @@ const std::vector<ParameterSpec>& specs() {
       {"tilt_backlash_deg", Kind::kNumber, section("plant", "tilt_backlash_deg")},
       {"tilt_compliance_margin_deg", Kind::kNumber, section("plant", "tilt_compliance_margin_deg")},
       {"tilt_stiffness_Nm_per_rad", Kind::kNumber, section("plant", "tilt_stiffness_Nm_per_rad")},
+      {"tilt_resolution_deg", Kind::kNumber, section("plant", "tilt_resolution_deg")},
       {"mocap_rate_Hz", Kind::kNumber, section("plant", "mocap_rate_Hz")},
       {"velocity_cutoff_Hz", Kind::kNumber, section("plant", "velocity_cutoff_Hz")},
       {"rotor_hover_speed_ratio", Kind::kNumber, section("plant", "rotor_hover_speed_ratio")},

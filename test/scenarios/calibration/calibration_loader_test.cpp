@@ -97,6 +97,7 @@ TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
                                              "tilt_backlash_deg",
                                              "tilt_compliance_margin_deg",
                                              "tilt_stiffness_Nm_per_rad",
+                                             "tilt_resolution_deg",
                                              "mocap_rate_Hz",
                                              "velocity_cutoff_Hz",
                                              "rotor_hover_speed_ratio",
@@ -132,8 +133,8 @@ TEST(CalibrationLoader, EachProblemIsOneLine) {
        "calib.yaml:5: parameters[0].name: not a scalar sweep parameter: K_N_m (allowed: "
        "delta_p_m, l_m, ee_friction, ee_stiffness_N_m, ee_damping_N_s_m, ee_tip_height_m, "
        "hinge_height_m, back_thrust_offset_m, tilt_backlash_deg, tilt_compliance_margin_deg, "
-       "tilt_stiffness_Nm_per_rad, mocap_rate_Hz, velocity_cutoff_Hz, rotor_hover_speed_ratio, "
-       "ee_static_friction, ee_kinetic_friction, "
+       "tilt_stiffness_Nm_per_rad, tilt_resolution_deg, mocap_rate_Hz, velocity_cutoff_Hz, "
+       "rotor_hover_speed_ratio, ee_static_friction, ee_kinetic_friction, "
        "K_x_N_m, D_x_N_s_m, wall_inclination_deg)"},
       {"empty bounds", replaced(base, "min: 10", "min: 50"),
        "calib.yaml:5: parameters[0].max: empty bounds: max 40 is not above min 50 (allowed: "

@@ -84,6 +84,21 @@ TEST(Grid, GainsAndVectorsAreApplied) {
   EXPECT_DOUBLE_EQ(gains.KR_Nm.z(), 3.0);
 }
 
+TEST(Grid, FidelityOptionsSetThePlantKeyOfTheSameName) {
+  const Grid g = parse(
+      "name: f\nbase: tiny_base.yaml\nparameters:\n  tilt_resolution_deg: [0.1]\n"
+      "  ee_tip_height_m: [0.05]\n");
+  ASSERT_EQ(g.points.size(), 1u);
+  const PlantOverrides& plant = g.points[0].scenario.plant;
+  EXPECT_EQ(plant.tilt_resolution_deg, std::optional<double>(0.1));
+  EXPECT_EQ(plant.ee_tip_height_m, std::optional<double>(0.05));
+  // and the scenario's range applies: the AX-12A resolves no finer than 300 deg / 1024
+  const auto e =
+      errorsOf("name: f\nbase: tiny_base.yaml\nparameters:\n  tilt_resolution_deg: [0.5]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("tilt_resolution_deg"), std::string::npos) << e[0];
+}
+
 TEST(Grid, UnknownParameterIsOneLineWithTheAllowedNames) {
   const auto e = errorsOf("name: b\nbase: tiny_base.yaml\nparameters:\n  wind_m_s: [1]\n");
   ASSERT_EQ(e.size(), 1u);

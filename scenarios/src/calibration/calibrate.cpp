@@ -69,7 +69,7 @@ nlohmann::json outcomeJson(const Calibration& c, const EvaluationOutcome& e) {
                         {"samples", p.samples},
                         {"stable", p.stable},
                         {"verdict", p.verdict}};
-      for (const MetricSpec& m : calibrationMetrics()) ph[m.name] = jsonNumber(p.*m.member);
+      for (const MetricSpec& m : calibrationMetrics()) ph[m.name] = jsonNumber(m.value(p));
       run["phases"].push_back(ph);
     }
     j["runs"].push_back(run);

@@ -8,14 +8,21 @@ namespace aerobull::scenarios::calibration {
 const std::vector<MetricSpec>& calibrationMetrics() {
   // the numeric per-phase fields of summary.json (DESIGN.md, "Outputs of one run")
   static const std::vector<MetricSpec> table = {
-      {"force_mean_N", &PhaseMetrics::force_mean_N, "N"},
-      {"force_std_N", &PhaseMetrics::force_std_N, "N"},
-      {"force_max_N", &PhaseMetrics::force_max_N, "N"},
-      {"omega_ratio_max_back", &PhaseMetrics::omega_ratio_max_back, "1"},
-      {"omega_ratio_max_front", &PhaseMetrics::omega_ratio_max_front, "1"},
-      {"attitude_error_max_deg", &PhaseMetrics::attitude_error_max_deg, "deg"},
-      {"contact_fraction", &PhaseMetrics::contact_fraction, "1"},
-      {"l_m", &PhaseMetrics::l_m, "m"},
+      {"force_mean_N", [](const PhaseMetrics& p) { return p.force_mean_N; }, "N"},
+      {"force_std_N", [](const PhaseMetrics& p) { return p.force_std_N; }, "N"},
+      {"force_max_N", [](const PhaseMetrics& p) { return p.force_max_N; }, "N"},
+      {"omega_ratio_max_back", [](const PhaseMetrics& p) { return p.omega_ratio_max_back; }, "1"},
+      {"omega_ratio_max_front", [](const PhaseMetrics& p) { return p.omega_ratio_max_front; }, "1"},
+      {"attitude_error_max_deg", [](const PhaseMetrics& p) { return p.attitude_error_max_deg; },
+       "deg"},
+      // the settled window's largest |measured - reference| per axis (the paper: pitch and yaw
+      // errors grow with delta_p)
+      {"attitude_error_max_pitch_deg",
+       [](const PhaseMetrics& p) { return p.settled.attitude_error_max_axis_deg[1]; }, "deg"},
+      {"attitude_error_max_yaw_deg",
+       [](const PhaseMetrics& p) { return p.settled.attitude_error_max_axis_deg[2]; }, "deg"},
+      {"contact_fraction", [](const PhaseMetrics& p) { return p.contact_fraction; }, "1"},
+      {"l_m", [](const PhaseMetrics& p) { return p.l_m; }, "m"},
   };
   return table;
 }
@@ -73,7 +80,7 @@ double phaseMetric(const std::vector<PhaseMetrics>& phases, const std::string& p
                    const MetricSpec& metric) {
   for (const PhaseMetrics& p : phases) {
     // a phase with no sample in its window (run ended before it) has no metric
-    if (p.name == phase) return p.samples > 0 ? p.*metric.member : std::nan("");
+    if (p.name == phase) return p.samples > 0 ? metric.value(p) : std::nan("");
   }
   return std::nan("");
 }

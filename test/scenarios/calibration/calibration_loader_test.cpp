@@ -79,6 +79,15 @@ TEST(CalibrationLoader, TheShippedCase1FileLoads) {
   EXPECT_GE(c.targets.size(), 6u);
 }
 
+TEST(CalibrationLoader, TheShippedFidelityFitsLoadAndUseCase1Only) {
+  for (const char* file : {"case1_fidelity_fit.yaml", "case1_fidelity_attitude_fit.yaml"}) {
+    const Calibration c = loadCalibration(kSource + "/scenarios/calibration/" + file,
+                                          kSource + "/scenarios", kSource + "/models");
+    ASSERT_EQ(c.scenarios.size(), 1u) << file << ": calibrate on Case 1 only";
+    EXPECT_EQ(c.scenarios[0].base.name, "case1_fidelity") << file;
+  }
+}
+
 TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
   const Calibration c = parse(replaced(kValid,
                                        "  - {phases: [push, push], metric: force_std_N, "

@@ -97,9 +97,19 @@ TEST(Residuals, AFailedRunOrAMissingPhaseGivesThePenalty) {
   EXPECT_TRUE(std::isfinite(kFailedResidual * kFailedResidual)) << "finite for the optimizer";
 }
 
+TEST(Residuals, PitchAndYawErrorsAreTheSettledWindowsPerAxisMaxima) {
+  PhaseMetrics p;
+  p.attitude_error_max_deg = 9.0;
+  p.settled.attitude_error_max_axis_deg = {1.0, 2.0, 3.0};  // roll, pitch, yaw
+  EXPECT_EQ(findMetric("attitude_error_max_pitch_deg")->value(p), 2.0);
+  EXPECT_EQ(findMetric("attitude_error_max_yaw_deg")->value(p), 3.0);
+}
+
 TEST(Residuals, MetricListNamesSummaryJsonFields) {
-  for (const char* name : {"force_mean_N", "force_std_N", "force_max_N", "omega_ratio_max_back",
-                           "omega_ratio_max_front", "attitude_error_max_deg", "contact_fraction"}) {
+  for (const char* name :
+       {"force_mean_N", "force_std_N", "force_max_N", "omega_ratio_max_back",
+        "omega_ratio_max_front", "attitude_error_max_deg", "attitude_error_max_pitch_deg",
+        "attitude_error_max_yaw_deg", "contact_fraction"}) {
     EXPECT_NE(findMetric(name), nullptr) << name;
   }
   EXPECT_EQ(findMetric("verdict"), nullptr);

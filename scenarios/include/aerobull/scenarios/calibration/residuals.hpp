@@ -20,10 +20,11 @@ namespace aerobull::scenarios::calibration {
 /// far above any residual a run that completed gives (a 1 N force miss at scale 1 is 1).
 inline constexpr double kFailedResidual = 1e3;
 
-/// A numeric PhaseMetrics field, by its summary.json name.
+/// A numeric per-phase metric, by its summary.json name (a field of the phase, or of its
+/// settled window: the per-axis attitude errors).
 struct MetricSpec {
   const char* name;
-  double PhaseMetrics::*member;
+  double (*value)(const PhaseMetrics&);
   const char* unit;
 };
 

@@ -88,6 +88,11 @@ std::string summaryJson(const Scenario& scenario, const RunRecord& record,
   j["scenario"] = scenario.name;
   j["seed"] = scenario.seed;
   j["model_hash"] = model_hash;
+  // which plant the options start from: the shipped file's name (not its path, which depends on
+  // where the data is installed) or the paper's ideal plant
+  j["plant_base"] = scenario.plant_base_path.empty()
+                        ? std::string("ideal")
+                        : std::filesystem::path(scenario.plant_base_path).filename().string();
   j["completed"] = record.failure == Failure::kNone;
   j["failure"] = failureName(record.failure);
   if (!record.failure_detail.empty()) j["failure_detail"] = record.failure_detail;

@@ -60,6 +60,15 @@ TEST(Runner, FlipIsDetectedAndEndsTheRun) {
   EXPECT_LT(r.record.samples.size(), static_cast<std::size_t>(2.0 / 0.004));
 }
 
+TEST(Runner, SummaryNamesThePlantItsOptionsStartedFrom) {
+  const Scenario ideal = loadScenario(kData + "/short_push.yaml", kModels);  // base: ideal
+  const Scenario shipped = loadScenario(kScenarios + "/case1.yaml", kModels);
+  const RunRecord empty;
+  EXPECT_NE(summaryJson(ideal, empty, "h").find("\"plant_base\": \"ideal\""), std::string::npos);
+  EXPECT_NE(summaryJson(shipped, empty, "h").find("\"plant_base\": \"plant.yaml\""),
+            std::string::npos);
+}
+
 TEST(VerdictNoise, IdealEstimatorCommandsTheImpedanceGainsTimesItsNoise) {
   // plant: {base: ideal}: 0.5 mm and 0.01 m/s of white noise, K_x 22 N/m, D_x 10 N s/m
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);

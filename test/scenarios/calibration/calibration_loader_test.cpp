@@ -79,6 +79,15 @@ TEST(CalibrationLoader, TheShippedCase1FileLoads) {
   EXPECT_GE(c.targets.size(), 6u);
 }
 
+TEST(CalibrationLoader, TheShippedFidelityFitsLoadAndUseCase1Only) {
+  for (const char* file : {"case1_fidelity_fit.yaml", "case1_fidelity_attitude_fit.yaml"}) {
+    const Calibration c = loadCalibration(kSource + "/scenarios/calibration/" + file,
+                                          kSource + "/scenarios", kSource + "/models");
+    ASSERT_EQ(c.scenarios.size(), 1u) << file << ": calibrate on Case 1 only";
+    EXPECT_EQ(c.scenarios[0].base.name, "case1_fidelity") << file;
+  }
+}
+
 TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
   const Calibration c = parse(replaced(kValid,
                                        "  - {phases: [push, push], metric: force_std_N, "
@@ -97,6 +106,7 @@ TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
                                              "tilt_backlash_deg",
                                              "tilt_compliance_margin_deg",
                                              "tilt_stiffness_Nm_per_rad",
+                                             "tilt_resolution_deg",
                                              "mocap_rate_Hz",
                                              "velocity_cutoff_Hz",
                                              "rotor_hover_speed_ratio",
@@ -132,8 +142,8 @@ TEST(CalibrationLoader, EachProblemIsOneLine) {
        "calib.yaml:5: parameters[0].name: not a scalar sweep parameter: K_N_m (allowed: "
        "delta_p_m, l_m, ee_friction, ee_stiffness_N_m, ee_damping_N_s_m, ee_tip_height_m, "
        "hinge_height_m, back_thrust_offset_m, tilt_backlash_deg, tilt_compliance_margin_deg, "
-       "tilt_stiffness_Nm_per_rad, mocap_rate_Hz, velocity_cutoff_Hz, rotor_hover_speed_ratio, "
-       "ee_static_friction, ee_kinetic_friction, "
+       "tilt_stiffness_Nm_per_rad, tilt_resolution_deg, mocap_rate_Hz, velocity_cutoff_Hz, "
+       "rotor_hover_speed_ratio, ee_static_friction, ee_kinetic_friction, "
        "K_x_N_m, D_x_N_s_m, wall_inclination_deg)"},
       {"empty bounds", replaced(base, "min: 10", "min: 50"),
        "calib.yaml:5: parameters[0].max: empty bounds: max 40 is not above min 50 (allowed: "

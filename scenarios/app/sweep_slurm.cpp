@@ -63,11 +63,7 @@ std::optional<std::vector<int>> missingTasks(const Grid& grid, const SlurmJob& j
     if (!std::regex_match(entry.path().filename().string(), kName)) continue;
     try {
       const Shard shard = loadShard(file);
-      const std::string difference = headerDifference(header, shard.header);
-      if (!difference.empty()) {
-        throw MergeError({file + ": made by another sweep: " + difference +
-                          " (allowed: --resume with the grid that made it, or another --out)"});
-      }
+      requireSameSweep(file, header, shard.header);
       if (shard.shards != job.shards || shard.shard < 0 || shard.shard >= shard.shards) {
         throw MergeError({file + ": a shard of " + std::to_string(shard.shards) +
                           ", not of --shards " + std::to_string(job.shards) +

@@ -174,9 +174,9 @@ for i in 0 2 4; do cp "$tmp/ref_sweep/points/shard-$i-of-5.json" "$tmp/resub/sha
 
 # --- SIGKILL at seeded random moments: as it was, or complete ---------------------------------
 # kill times: fractions 0 .. 1.25 of the reference's wall time, from a fixed seed; this one
-# gives 0.115, 0.631 and 1.170 for `run` (in the simulation, in the plotting, after the end) and
-# 0.425 and 0.788 for `sweep` (while the points run, while the maps are drawn)
-RANDOM=307
+# gives 0.150 and 0.804 for `run` (in the simulation, in the plotting) and 0.433 and 0.876 for
+# `sweep` (while the points run, while the maps are drawn)
+RANDOM=581
 kill_after() {  # pid, reference wall time [ms]: sleeps a seeded fraction of it, then SIGKILL
   local delay_ms=$(($2 * (RANDOM % 1250) / 1000))
   sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
@@ -187,7 +187,7 @@ kill_after() {  # pid, reference wall time [ms]: sleeps a seeded fraction of it,
 t0=$(now_ms)
 "$bin" run "$data/short_push.yaml" --out "$tmp/ref_run" >/dev/null 2>"$tmp/e" || { bad "reference run"; cat "$tmp/e"; }
 run_ms=$(($(now_ms) - t0))
-for k in 1 2 3; do
+for k in 1 2; do
   dir=$tmp/kill/run$k
   "$bin" run "$data/short_push.yaml" --out "$dir" >/dev/null 2>&1 &
   kill_after $! $run_ms

@@ -260,14 +260,15 @@ SweepResults mergeShards(const std::vector<std::string>& dirs) {
   return mergeShards(shards, origins);
 }
 
-std::string headerDifference(const SweepHeader& grid, const SweepHeader& record) {
+void requireSameSweep(const std::string& file, const SweepHeader& grid, const SweepHeader& record) {
   const ordered_json a = headerJson(grid), b = headerJson(record);
   for (const auto& [key, value] : a.items()) {
     if (b.at(key) != value) {
-      return "its " + key + " is " + b.at(key).dump() + ", the grid's " + value.dump();
+      throw MergeError({file + ": made by another sweep: its " + key + " is " + b.at(key).dump() +
+                        ", the grid's " + value.dump() +
+                        " (allowed: --resume with the grid that made it, or another --out)"});
     }
   }
-  return "";
 }
 
 void writePointRecord(const std::string& dir, const SweepHeader& header, const PointResult& point) {
@@ -290,11 +291,7 @@ std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHea
   std::map<int, PointResult> by_index;
   for (const fs::path& f : files) {
     Shard record = loadShard(f.string());
-    const std::string difference = headerDifference(header, record.header);
-    if (!difference.empty()) {
-      throw MergeError({f.string() + ": made by another sweep: " + difference +
-                        " (allowed: --resume with the grid that made it, or another --out)"});
-    }
+    requireSameSweep(f.string(), header, record.header);
     if (record.shards != header.points_total || record.points.size() != 1 ||
         record.points.front().index != record.shard ||
         f.filename() != shardFileName(record.shard, record.shards)) {

@@ -90,9 +90,10 @@ SweepResults mergeShards(const std::vector<std::string>& dirs);
 /// The same from shards in memory (a one-go local run is one shard of one).
 SweepResults mergeShards(const std::vector<Shard>& shards, const std::vector<std::string>& origins);
 
-/// The first field in which a record's header differs from the grid's, as `its seed is 12, the
-/// grid's 11`; empty when they are the same sweep.
-std::string headerDifference(const SweepHeader& grid, const SweepHeader& record);
+/// Throws MergeError in one line naming `file` and the first field in which its header differs
+/// from the grid's (`its seed is 12, the grid's 11`): a record or shard of another sweep cannot
+/// be resumed.
+void requireSameSweep(const std::string& file, const SweepHeader& grid, const SweepHeader& record);
 
 /// A local sweep keeps each finished point as a record in this folder of its output folder, so
 /// that `--resume` computes only the points that are missing.

@@ -122,6 +122,8 @@ int runCommand(const Paths& paths, const RunArgs& args) {
   if (!loadOrReport(paths, args.scenario, scenario)) return kExitInvalidInput;
   if (args.seed) scenario.seed = *args.seed;
   const std::string out = args.out_dir.empty() ? "out/" + scenario.name : args.out_dir;
+  // before the stage exists: a signal from here on ends the run with the stage removed
+  const InterruptHandlers interrupt_handlers;
   // the outputs appear in `out` only once all of them are complete (staged_output.hpp); a video
   // asked for inside `out` needs the folder before the first frame
   std::optional<StagedOutput> stage;
@@ -135,7 +137,6 @@ int runCommand(const Paths& paths, const RunArgs& args) {
     std::cerr << out << ": cannot create or write the output folder\n";
     return kExitCouldNotRun;
   }
-  const InterruptHandlers interrupt_handlers;
 
   scenarios::RunOptions options;
   options.progress = progressWanted(args.progress);
@@ -145,6 +146,8 @@ int runCommand(const Paths& paths, const RunArgs& args) {
   if (!args.video.empty()) {
     options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
                            const std::string& phase) {
+      // the renderer's start-up (~1 s) cannot be interrupted: none once the run is to stop
+      if (interrupted()) return;
       if (!video) {
         render::VideoSettings vs;
         vs.output_path = args.video;

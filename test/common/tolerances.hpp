@@ -8,6 +8,11 @@
 
 namespace aerobull::test {
 
+/// A value no arithmetic touches, so it is bit-exact: copied through (a state field the code
+/// leaves alone, the components of an evaluation point that are not being stepped) or a
+/// structural zero (an allocation row that is 0 times a parameter for every rotor).
+inline constexpr double kExactTol = 0.0;
+
 /// Pure double-precision algebra of a few dozen operations on O(1) numbers (rotations, sums
 /// of products): round-off is a small multiple of machine epsilon.
 inline constexpr double kAlgebraTol = 64 * std::numeric_limits<double>::epsilon();
@@ -23,7 +28,8 @@ inline constexpr double kWrenchAbsTol_N = 1e-7;
 
 // ---- controller (test/controller) ---------------------------------------------------------
 /// Closed-form values of a few operations on O(1 .. 30) numbers (the gravity wrench, a tilt of
-/// 0 at hover): round-off is ~1e-14; 1e-12 leaves a factor 100.
+/// 0 at hover, the tilt and roll as atan2 of forces, roll-pitch-yaw and quaternion round trips):
+/// round-off is ~1e-14; 1e-12 leaves a factor 100.
 inline constexpr double kClosedFormTol = 1e-12;
 /// Static balances of forces and torques on m g = 30.6 N and the speed ratios that follow
 /// (the hover split through the allocation's pseudo-inverse of condition ~1e2, square roots of
@@ -31,6 +37,34 @@ inline constexpr double kClosedFormTol = 1e-12;
 inline constexpr double kBalanceTol = 1e-9;
 /// The paper prints the CoM shift d with four decimals (0.0519 m): one unit of the last one.
 inline constexpr double kPaperFourDecimalsTol_m = 1e-4;
+/// The world force rebuilt from the attitude and the body thrusts it was decomposed into (an
+/// atan2, a square root, a rotation of trigonometric products), relative to |F|: round-off
+/// ~1e-15; 16 x kClosedFormTol = 1.6e-11.
+inline constexpr double kForceRoundTripRelTol = 16 * kClosedFormTol;
+/// The back rotors' vertical thrust, (F3 L + M2) / 2L = F3 / 2 + M2 / 2L: the allocation
+/// reproduces force and torque to kWrenchAbsTol_N each, and the torque's error is divided by
+/// 2 L = 0.276 m, so (1/2 + 1/0.276) x 1e-7 = 4e-7 N; 1e-6 N.
+inline constexpr double kBackThrustSplitTol_N = 1e-6;
+/// Thrust kept by the bounded least squares when it gives up an infeasible yaw torque: the
+/// test's claim, less than 1 % of the 10 N asked.
+inline constexpr double kThrustTradeOffTol_N = 0.1;
+
+// ---- controller closed loop (test/controller: a toy plant, the attitude loop) ---------------
+/// The toy point mass settled against a 5000 N/m spring wall after 20 s, vs the series-spring
+/// force K k_w / (K + k_w) delta_p: at rest that equilibrium is exact, and the transient (rate
+/// (D + d_w) / 2m = 9.6 /s) has decayed by e^-190; what the tolerance must resolve is the series
+/// compliance itself, K / (K + k_w) = 0.44 % at K = 22 N/m: 0.1 % tells the two apart.
+inline constexpr double kSeriesSpringForceRelTol = 1e-3;
+/// The same settled force vs the impedance law K delta_p: the wall's 0.44 % series compliance
+/// with a factor 4.5 to spare; a wrong axis's stiffness (80 vs 22 N/m) is off by 260 %.
+inline constexpr double kToyWallImpedanceLawRelTol = 0.02;
+/// Height of the toy point mass while it pushes: nothing couples x into z, so it holds exactly
+/// but for round-off; 1 mm catches a missing gravity feed-forward (m g / K_z = 0.38 m of sag).
+inline constexpr double kToyHoverHeightTol_m = 1e-3;
+/// "The attitude error's largest value in each second does not grow": once it has decayed to
+/// round-off (~1e-15 rad) two seconds compare equal to that, and 1e-9 rad (6e-8 deg) is far
+/// below the growth of any limit cycle.
+inline constexpr double kEnvelopeGrowthSlack_rad = 1e-9;
 
 // ---- scenario analysis (test/scenarios/analysis) -----------------------------------------
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -55,9 +89,55 @@ inline constexpr double kPoleRelTol = 1e-6;
 /// matrix exponential and the scaling.
 inline constexpr double kShareTol = 1e-10;
 
+/// The central-difference Jacobian of the identity with steps exact in binary (1 at x = 1e6,
+/// +-1e-3 about 0): the quotients are 1 but for a few roundings of O(1) numbers; 1e3 eps.
+inline constexpr double kIdentityJacobianTol = 1e3 * kEps;
+/// Largest derived tolerance that still makes the affine map's Jacobian check sharp: the map's
+/// off-diagonal entries are O(1e-2), so 1e-8 resolves them to 1e-6.
+inline constexpr double kSharpAffineJacobianTol = 1e-8;
+/// Largest derived truncation-plus-round-off bound of the central difference on a smooth map
+/// (h = 1e-4) that still tells it from a forward difference, whose error h / 2 |f''| is ~3e-5:
+/// 1e-8 is 3e3 below that.
+inline constexpr double kCentralDifferenceBoundMax = 1e-8;
+/// The oscillation analysis's line slope vs an independent QR fit of the same 2000 samples
+/// [1/s]: two least-squares solutions of a problem of condition ~1e2 on values of O(1) differ by
+/// ~1e-13; 1e-9.
+inline constexpr double kLineFitAgreementTol_per_s = 1e-9;
+/// The slope of a noise-free ramp: the least-squares line reproduces it but for the round-off
+/// of sums over 1500 samples, ~1e3 eps.
+inline constexpr double kRampSlopeTol_per_s = 1e3 * kEps;
+/// Half peak-to-peak of a constant signal, relative to its level: 0 but for the round-off of
+/// the detrending line (~1e-15 of the level); 1e-9.
+inline constexpr double kFlatAmplitudeRelTol = 1e-9;
+
+// ---- scenario metrics and golden files (test/scenarios) -------------------------------------
+/// Statistics (mean, sample std, percentile) of a handful of built samples of O(13 N): exact but
+/// for round-off (~1e-14); 1e-9.
+inline constexpr double kBuiltSampleStatTol = 1e-9;
+/// A value picked, not computed (the maximum among samples, a band's floor when the seeds
+/// agree): exact; 1e-12 is far below any figure's resolution.
+inline constexpr double kPickedValueTol = 1e-12;
+/// A golden file holds values rounded to four decimals (rounded4, scenarios/src/golden.cpp):
+/// half a unit of the fourth is 5e-5; 1e-4.
+inline constexpr double kGoldenDecimalsTol = 1e-4;
+/// Force mean and std of a sampled 2 Hz sine over whole periods [N]: exact but for round-off;
+/// 0.01 N is a fifth of the shipped force noise (0.05 N std), the finest difference a phase's
+/// force figure is read at.
+inline constexpr double kPhaseForceFigureTol_N = 0.01;
+/// Frequency of a sine growing at sigma = 0.3 /s: the growth widens its spectral peak by
+/// sigma / 2 pi = 0.048 Hz (the half-width of an exponentially varying sine's line); 0.05 Hz.
+inline constexpr double kGrowingSineFreqTol_Hz = 0.05;
+/// The settled push force of a closed-loop run vs the impedance law K_x delta_p: the EE spring
+/// in series takes K / (K + k_ee) = 0.7 % (3000 N/m), and the contact point moves while the EE
+/// compresses; 3 %.
+inline constexpr double kImpedanceForceRelTol = 0.03;
+
 }  // namespace aerobull::test
 
 namespace aerobull::sim::test {
+
+/// The Gaussian bound is one rule for every module's noise tests.
+using ::aerobull::test::kSigmas;
 
 // ---- sim (test/sim: geometry, mass properties, inertia) ------------------------------------
 /// Pure geometry in double precision (a few products and sums of O(1) numbers): 1e3 eps.
@@ -79,14 +159,99 @@ inline constexpr double kReplayedSampleTol = 1e-15;
 /// Products of inertia of the composite about the CoM, relative to I_xx: the body axes are the
 /// principal axes (paper footnote); every CoM lies on the x_B axis, so only round-off remains.
 inline constexpr double kProductOfInertiaRelativeTolerance = 1e-9;
+/// The l^2 slope of the composite I_yy and I_zz [kg] vs m_S (1 - m_S / m) with VehicleMass's m:
+/// the MJCF's typed masses agree with VehicleMass to kMassTolerance_kg, and that sets it (the
+/// round-off, ~1e-17 kg m^2 over l^2 = 0.03 m^2, is smaller).
+inline constexpr double kParallelAxisSlopeTol_kg = 1e-9;
+/// I_xx with the plate moved along x_B: unchanged, since every CoM stays on the axis; round-off
+/// of ~0.04 kg m^2 is ~1e-17; 1e-12 kg m^2.
+inline constexpr double kAxialShiftIxxTol_kg_m2 = 1e-12;
+
+// ---- sim actuator models (test/sim: motor lag, servo rate limits, tilt drive) ---------------
+/// The motor lag is discretised exactly: after n steps the response is 1 - exp(-n dt / tau) to
+/// round-off of n multiplications [rad/s].
+inline constexpr double kExactDiscretisationTolerance = 1e-9;
+/// The motor lag after a whole number of steps equal to one time constant: n dt / tau is 1 to
+/// a rounding, so 500 + 300 (1 - e^-1) rad/s is met to ~1e-13; 1e-9 rad/s.
+inline constexpr double kOneTimeConstantTol_rad_s = 1e-9;
+/// Servo top speeds from datasheet constants (rpm x 2 pi / 60, x the lead per turn): a few
+/// products, round-off ~1e-15 of 6.2 rad/s and ~1e-19 of 1 mm/s; 1e-12 rad/s and 1e-15 m/s.
+inline constexpr double kDatasheetRateTol_rad_s = 1e-12;
+inline constexpr double kDatasheetRateTol_m_s = 1e-15;
+/// A rate-limited goal after 100 steps of max_rate dt: 100 additions of 6e-3 rad, round-off
+/// ~1e-14 rad; 1e-12 rad.
+inline constexpr double kRateLimitedGoalTol_rad = 1e-12;
+/// Its rate, a difference of consecutive goals over dt = 1 ms: the goals' round-off over dt,
+/// ~1e-13 rad/s; 1e-9 rad/s.
+inline constexpr double kRateLimitedRateTol_rad_s = 1e-9;
+/// The tilt drive's P law with back-EMF damping: two products and a sum of O(1) numbers; 1e-12
+/// N m.
+inline constexpr double kDriveTorqueTol_Nm = 1e-12;
+/// A goal under half a resolution step rounds to 0 (q round(0.4) = q x 0): exact; 1e-15 rad.
+inline constexpr double kQuantizedZeroTol_rad = 1e-15;
+/// Goals rounded to the drive's default resolution vs whole steps of 300 deg / 1024: the default
+/// is typed with four significant digits (0.005113 rad, 2.7e-7 rad below the exact step), so n
+/// steps differ by n x 2.7e-7 rad; 1e-6 rad per step.
+inline constexpr double kTypedResolutionTol_rad_per_step = 1e-6;
+/// The rotors' top speed, the hover speed (sqrt(m g / 8 k_t), ~800 rad/s) over the hover ratio:
+/// round-off ~1e-13 rad/s; 1e-9 rad/s.
+inline constexpr double kRotorTopSpeedTol_rad_s = 1e-9;
+
+// ---- sim plant and closed loop (test/sim: plant_test, closed_loop_test) ---------------------
+/// The reduced x loop without lags vs the textbook overshoot exp(-pi zeta / sqrt(1 - zeta^2)) of
+/// the continuous second-order system: the reduced loop holds its force for the 4 ms control
+/// period and integrates at 1 ms; each alone moves the 9.3 % overshoot by ~3e-4 (here they
+/// cancel to 3e-5); 0.002 bounds either with a factor 7.
+inline constexpr double kSampledOvershootTol = 0.002;
+/// The delayed estimate's velocity lag in free fall vs g x latency: exact when the latency is a
+/// whole number of physics steps; 5 %, half a 1 ms step of the 10 ms latency, tells 10 ms from
+/// 9 or 11.
+inline constexpr double kLatencyLagRelTol = 0.05;
+/// The tilt joint 164 ms after a 0.5 rad step: the goal arrived at 81 ms and the PD (30 Hz,
+/// damping 0.65) settles in ~40 ms, so what remains is its transient (~e^-10 of the step) and
+/// its static error under the rotors' torques on the hinge; 0.01 rad (0.6 deg) bounds those
+/// loosely, and a joint that did not follow is 0.5 rad off.
+inline constexpr double kTiltFollowTol_rad = 0.01;
+/// The plate goal after 1 s of rate-limited steps (1000 additions of max_rate x 1 ms = 1e-6 m):
+/// round-off ~1e-16 m; 1e-9 m.
+inline constexpr double kPlateGoalTol_m = 1e-9;
+/// The plate joint following its moving goal: the stiff screw drive, with the goal's rate fed
+/// forward, tracks to a few micrometres; 10 um is 1 % of the 1 s travel.
+inline constexpr double kPlateTrackingTol_m = 1e-5;
 
 }  // namespace aerobull::sim::test
 
 namespace aerobull::hw::test {
 
 // ---- hw (test/hw: unit maps, float32 links, the real-time loop, servo emulators) -----------
+/// A field copied through untouched is exact here too.
+using ::aerobull::test::kExactTol;
+
 /// Pure arithmetic on doubles (unit maps): a few ulps of the operands' size.
 inline constexpr double kArithmeticRelTol = 16 * std::numeric_limits<double>::epsilon();
+/// A unit map's value at a known tick (tilt in rad, plate in m, both at most ~1.6): a product
+/// or two and a quotient, a few roundings of values of at most ~1; 1e-15. Also the round-off
+/// allowed on top of the half-tick bound of a plate round trip.
+inline constexpr double kUnitMapTol = 1e-15;
+/// The plate's metres per tick, 1e-3 / 4096 = 2.4e-7 m: one quotient, rounded at ~5e-23 m;
+/// 1e-18 m, far below a tick.
+inline constexpr double kPlatePerTickTol_m = 1e-18;
+/// Round-off allowed on top of the half-tick bound of a tilt round trip (rad -> ticks -> rad
+/// through the gear ratio): ~1e-15 rad for tilts up to pi/2; 1e-12 rad is 5e9 times below a
+/// tick.
+inline constexpr double kTiltRoundTripSlack_rad = 1e-12;
+/// PX4's thrust curve f x^2 + (1 - f) x and its inverse 2 t / (b + sqrt(b^2 + 4 f t)) (written
+/// so it does not cancel), on values in [0, 2]: round-off ~1e-15; 1e-12. Also how far a signal
+/// may round past 1 at full thrust.
+inline constexpr double kThrustCurveTol = 1e-12;
+/// An emulated servo's speed from its datasheet constants (rpm x register units x ticks per
+/// turn, ~4e3 ticks/s): round-off ~1e-12 ticks/s; 1e-9 leaves 1e3, and a wrong unit (0.111 vs
+/// 0.114 rpm) is 30 ticks/s off.
+inline constexpr double kDatasheetSpeedTol_ticks_s = 1e-9;
+/// Times on the loop's cycle grid (n / rate_Hz for a few hundred n) and their differences:
+/// round-off ~1e-16 s each; 1e-9 s is a 4e6th of the 4 ms period, so one period counted wrong
+/// fails by far.
+inline constexpr double kCycleGridTimeTol_s = 1e-9;
 /// ActuatorMotors carries float32: a round trip through it keeps ~7 significant digits.
 inline constexpr double kFloat32RelTol = 4 * std::numeric_limits<float>::epsilon();
 
@@ -146,6 +311,9 @@ inline constexpr double kRosenbrockOptimumTol = 1e-3;
 
 /// Hand-computed residuals and slopes of a few O(1) numbers: round-off only.
 inline constexpr double kArithmeticTol = 1e-12;
+/// The total cost, a weighted sum of squared residuals of O(50): kArithmeticTol at that
+/// magnitude (50 x 1e-12), rounded up to 1e-10.
+inline constexpr double kCostTol = 1e-10;
 
 /// short_push's contact force noise: the estimator noise gives a phase force std of ~0.05 N
 /// (README, "Results"), and a change of the mean of one std is the smallest force difference
@@ -161,14 +329,19 @@ inline constexpr double kEndToEndRelTol = 1e-3;
 /// optimizer's stopping step in physical units.
 inline constexpr double kKxRecoveryTol_N_m =
     kForceNoise_N / kForceSensitivity_m + 10 * kEndToEndRelTol * kKxRange_N_m;
+/// short_push's settled force at the paper's K_x vs the impedance law K_x delta_p = 13.2 N,
+/// checked before calibrating so that K_x is what sets the force: the EE spring in series and
+/// the contact point's motion (kImpedanceForceRelTol's 3 %, 0.4 N) with margin; 0.5 N.
+inline constexpr double kImpedanceLawTol_N = 0.5;
 
 }  // namespace aerobull::test::calibration
 
 namespace aerobull::test {
 
-// ---- plant fidelity options (test/sim/fidelity_options_test.cpp) ---------------------------
+// ---- plant fidelity options (test/sim/fidelity_options_test.cpp, plant_test.cpp) -----------
 /// Positions, moments and torques that MuJoCo's kinematics computes from the offsets in a few
-/// products of O(1) numbers: round-off, with margin for the model's typed decimals (1e-12 m).
+/// products of O(1) numbers (the offsets, the EE tip's penetration of a wall placed 1 mm into
+/// it): round-off, with margin for the model's typed decimals (1e-12 m).
 inline constexpr double kKinematicsTol = 1e-9;
 /// A hinge settled against a constant load under the tilt drive: the slow closed-loop pole
 /// (stiffness / damping = 38 /s) has decayed by e^-70 after 2 s, and the 1 ms explicit step of
@@ -203,3 +376,45 @@ inline constexpr double kEnvelopeGrowthRelTol = 0.20;
 inline constexpr double kStepSizeAgreementRelTol = 0.01;
 
 }  // namespace aerobull::test
+
+namespace aerobull::model_tools::test {
+
+// ---- model tools (test/models: URDF import, the shipped MJCF's visuals) -------------------
+/// Where MuJoCo draws or bounds a mesh [m]: it keeps mesh vertices in float32 and the OBJ prints
+/// 9 significant digits, both ~1e-8 m on parts of a few cm; 1 um leaves 100, and a misplaced or
+/// misscaled part is millimetres off.
+inline constexpr double kMeshPlacementTol_m = 1e-6;
+/// Mesh vertices in the OBJ files the import writes [m]: assimp holds single precision, 6e-8
+/// relative of at most 0.04 m is 2.4e-9 m; the OBJ prints 9 significant digits.
+inline constexpr double kMeshVertexTol_m = 1e-8;
+/// A colour MuJoCo stores as float32 vs the URDF's double: float32's 6e-8 on values in [0, 1];
+/// 1e-6.
+inline constexpr double kFloat32ColourTol = 1e-6;
+/// A model's total mass, the sum of two typed masses (1 + 0.2 kg): one rounding; 1e-12 kg.
+inline constexpr double kTypedMassSumTol_kg = 1e-12;
+
+}  // namespace aerobull::model_tools::test
+
+namespace aerobull::render::test {
+
+// ---- render (test/render: offscreen pictures, cameras, video) -------------------------------
+/// Centroid of the pixels a body changes vs the image centre the camera is aimed at, as a share
+/// of the width: the box's top face and its shaded edges shift it by a few pixels; 5 % (32 of
+/// 640 px) is 0.6 of the slider box's 50 px image, so a camera aimed a box width off fails.
+inline constexpr double kCentroidWidthShare = 0.05;
+/// The same vertically, as a share of the height (36 of 360 px): the camera looks down on the
+/// box, whose top face adds pixels on one side only.
+inline constexpr double kCentroidHeightShare = 0.1;
+/// A motor actuator's force for a given control (gear 1): one product; 1e-9 N.
+inline constexpr double kActuatorForceTol_N = 1e-9;
+/// MuJoCo's default free-camera distance, 1.5 x the model's extent: one product; 1e-12 m.
+inline constexpr double kFreeCameraDistanceTol_m = 1e-12;
+/// A corner's colour in a large frame vs the same corner of a small one [grey levels of 255]:
+/// the floor's checker and the lighting vary across the view, so the colours are alike, not
+/// equal; 40 levels tells a scene colour from an undrawn (black or garbage) one.
+inline constexpr double kCornerColourTol_levels = 40.0;
+/// Frames the container reports vs duration x rate [frames]: the emitted count is checked
+/// exactly; the encoder's handling of the last frame may add or drop one.
+inline constexpr double kVideoFrameCountTol = 1.0;
+
+}  // namespace aerobull::render::test

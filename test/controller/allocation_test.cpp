@@ -49,7 +49,7 @@ TEST_P(AllocationMatrixByHand, ColumnsMatchPaperEquations) {
     EXPECT_LT((H.col(row.id - 1) - expected).norm(), r.kt_N_s2 * test::kAlgebraTol)
         << "rotor " << row.id << " at alpha " << GetParam() << " deg";
   }
-  EXPECT_NEAR(H.row(1).norm(), 0.0, 0.0) << "no actuation along y_B";
+  EXPECT_NEAR(H.row(1).norm(), 0.0, test::kExactTol) << "no actuation along y_B";
 }
 
 INSTANTIATE_TEST_SUITE_P(Tilts, AllocationMatrixByHand,
@@ -61,11 +61,14 @@ TEST(DesiredTilt, LevelHoverAndLimits) {
   EXPECT_NEAR(desiredTilt_rad(g, 0.0, 30.6, 0.0, &clamped), 0.0, test::kAlgebraTol);
   EXPECT_FALSE(clamped);
   // pure forward force with the back rotors carrying no weight: tilt 90 deg
-  EXPECT_NEAR(desiredTilt_rad(g, 10.0, 30.6, -30.6 * g.L_m, &clamped), kPi / 2, 1e-12);
+  EXPECT_NEAR(desiredTilt_rad(g, 10.0, 30.6, -30.6 * g.L_m, &clamped), kPi / 2,
+              test::kClosedFormTol);
   // back rotors asked to push down while pushing forward: beyond 90 deg, clamped
-  EXPECT_NEAR(desiredTilt_rad(g, 10.0, 30.6, -2 * 30.6 * g.L_m, &clamped), kPi / 2, 1e-12);
+  EXPECT_NEAR(desiredTilt_rad(g, 10.0, 30.6, -2 * 30.6 * g.L_m, &clamped), kPi / 2,
+              test::kClosedFormTol);
   EXPECT_TRUE(clamped);
-  EXPECT_NEAR(desiredTilt_rad(g, -10.0, 30.6, -2 * 30.6 * g.L_m, &clamped), -kPi / 2, 1e-12);
+  EXPECT_NEAR(desiredTilt_rad(g, -10.0, 30.6, -2 * 30.6 * g.L_m, &clamped), -kPi / 2,
+              test::kClosedFormTol);
   EXPECT_TRUE(clamped);
 }
 
@@ -100,7 +103,7 @@ TEST(Allocation, ReproducesFeasibleWrenchesAndTiltIsConsistent) {
       back_z += r.kt_N_s2 * a.lambda_rad2_s2[i - 1] * std::cos(alpha);
     }
     EXPECT_NEAR(back_x, w[0], test::kWrenchAbsTol_N);
-    EXPECT_NEAR(back_z, (w[2] * g.L_m + w[4]) / (2 * g.L_m), 1e-6);
+    EXPECT_NEAR(back_z, (w[2] * g.L_m + w[4]) / (2 * g.L_m), test::kBackThrustSplitTol_N);
   }
   EXPECT_GT(checked, 1500) << "the random wrenches should mostly be feasible";
 }
@@ -148,7 +151,7 @@ TEST(Allocation, NegativeSquaredSpeedsAreBoundedAndReported) {
   // the least-squares trade-off gives up the yaw torque that drag alone cannot make (drag
   // torque is 0.0277 m x thrust), while the thrust moves by less than 1 %
   const Wrench achieved = H * a.lambda_rad2_s2;
-  EXPECT_NEAR(achieved[2], 10.0, 0.1);
+  EXPECT_NEAR(achieved[2], 10.0, test::kThrustTradeOffTol_N);
   EXPECT_LT(achieved[5], 1.5);
   EXPECT_GT(std::abs(a.wrench_residual[5]), 10 * std::abs(a.wrench_residual[2]));
 }

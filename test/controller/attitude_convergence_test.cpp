@@ -7,6 +7,7 @@
 #include "aerobull/controller/attitude_controller.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
+#include "tolerances.hpp"
 
 namespace aerobull::controller {
 namespace {
@@ -113,7 +114,7 @@ TEST_P(PaperGainsConvergence, GenericAxisWithIntegralConverges) {
   for (size_t k = 0; k + per_second <= t.angle_rad.size(); k += per_second) {
     double worst = 0.0;
     for (size_t j = k; j < k + per_second; ++j) worst = std::max(worst, t.angle_rad[j]);
-    EXPECT_LE(worst, previous + 1e-9) << "second " << k / per_second;
+    EXPECT_LE(worst, previous + test::kEnvelopeGrowthSlack_rad) << "second " << k / per_second;
     previous = worst;
   }
   EXPECT_LT(t.angle_rad.back() / kDeg, kFinalErrorBound_deg);

@@ -14,14 +14,14 @@ TEST(DesiredAttitude, HoverForceGivesLevelAttitude) {
   const DesiredAttitude d = desiredAttitude({0.0, 0.0, 30.6}, 0.0, 0.0);
   EXPECT_NEAR(d.roll_rad, 0.0, test::kAlgebraTol);
   EXPECT_NEAR(d.F1_N, 0.0, test::kAlgebraTol);
-  EXPECT_NEAR(d.F3_N, 30.6, 1e-12);
+  EXPECT_NEAR(d.F3_N, 30.6, test::kClosedFormTol);
 }
 
 TEST(DesiredAttitude, SidewaysForceNeedsRoll) {
   // a force to +y (left) with no y_B thrust: roll right-wing-down... positive roll about x
   // turns z_B toward -y, so the roll is negative
   const DesiredAttitude d = desiredAttitude({0.0, 5.0, 30.0}, 0.0, 0.0);
-  EXPECT_NEAR(d.roll_rad, std::atan2(-5.0, 30.0), 1e-12);
+  EXPECT_NEAR(d.roll_rad, std::atan2(-5.0, 30.0), test::kClosedFormTol);
 }
 
 TEST(DesiredAttitude, ReproducesTheWorldForceForRandomInputs) {
@@ -32,7 +32,7 @@ TEST(DesiredAttitude, ReproducesTheWorldForceForRandomInputs) {
     const DesiredAttitude d = desiredAttitude(F_W, ang(rng), yaw(rng));
     EXPECT_GE(d.F3_N, 0.0);
     const Eigen::Vector3d F_back = d.R_WB * Eigen::Vector3d(d.F1_N, 0.0, d.F3_N);
-    EXPECT_LT((F_back - F_W).norm(), 1e-12 * F_W.norm() * 16) << "sample " << k;
+    EXPECT_LT((F_back - F_W).norm(), test::kForceRoundTripRelTol * F_W.norm()) << "sample " << k;
   }
 }
 

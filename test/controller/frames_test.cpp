@@ -42,16 +42,16 @@ TEST(Frames, WxyzRoundTripOnRandomRotations) {
     double back[4];
     rotationToWxyz(R, back);
     EXPECT_GE(back[0], 0.0);
-    EXPECT_TRUE(rotationFromWxyz(back).isApprox(R, 1e-12));
+    EXPECT_TRUE(rotationFromWxyz(back).isApprox(R, test::kClosedFormTol));
   }
 }
 
 TEST(Frames, RollPitchYawRoundTripAndOrder) {
   const Eigen::Matrix3d R = rotationFromRollPitchYaw(0.1, -0.4, 2.0);
   const Eigen::Vector3d rpy = rollPitchYawFromRotation(R);
-  EXPECT_NEAR(rpy[0], 0.1, 1e-12);
-  EXPECT_NEAR(rpy[1], -0.4, 1e-12);
-  EXPECT_NEAR(rpy[2], 2.0, 1e-12);
+  EXPECT_NEAR(rpy[0], 0.1, test::kClosedFormTol);
+  EXPECT_NEAR(rpy[1], -0.4, test::kClosedFormTol);
+  EXPECT_NEAR(rpy[2], 2.0, test::kClosedFormTol);
   // yaw is applied last (outermost): a pure pitch then yaw keeps the body y axis horizontal
   const Eigen::Matrix3d Rpy = rotationFromRollPitchYaw(0.0, 0.3, kPi / 2);
   EXPECT_NEAR(Rpy.col(1).z(), 0.0, kAlgebraTol);

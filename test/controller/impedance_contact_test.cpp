@@ -3,6 +3,7 @@
 
 #include "aerobull/controller/impedance_controller.hpp"
 #include "aerobull/controller/parameters.hpp"
+#include "tolerances.hpp"
 
 namespace aerobull::controller {
 namespace {
@@ -35,9 +36,11 @@ TEST(ImpedanceContact, SettlesAtStiffnessTimesDeltaP) {
     }
     const double K = gains.K_N_m.x();
     const double series = K * kWallStiffness_N_m / (K + kWallStiffness_N_m) * delta_p;
-    EXPECT_NEAR(wall_force_N, series, 1e-3 * series) << "delta_p " << delta_p;
-    EXPECT_NEAR(wall_force_N, K * delta_p, 0.02 * K * delta_p) << "delta_p " << delta_p;
-    EXPECT_NEAR(p.z(), 1.0, 1e-3) << "hover height held";
+    EXPECT_NEAR(wall_force_N, series, test::kSeriesSpringForceRelTol * series)
+        << "delta_p " << delta_p;
+    EXPECT_NEAR(wall_force_N, K * delta_p, test::kToyWallImpedanceLawRelTol * K * delta_p)
+        << "delta_p " << delta_p;
+    EXPECT_NEAR(p.z(), 1.0, test::kToyHoverHeightTol_m) << "hover height held";
   }
 }
 

@@ -160,7 +160,7 @@ TEST(ControlLoop, MissingStateHoldsLastCommandThenDisarms) {
         << "PX4 motor " << rotor + 1;
   }
   // bounded: disarmed hold + 1 periods after the last fresh sample
-  EXPECT_NEAR(disarm.time_s - last_fresh_s, (hold + 1) * period_s, 1e-9);
+  EXPECT_NEAR(disarm.time_s - last_fresh_s, (hold + 1) * period_s, test::kCycleGridTimeTol_s);
   EXPECT_EQ(rig.loop.counters().held_cycles, static_cast<std::uint64_t>(hold));
   EXPECT_TRUE(anyLineContains(rig.log, "holding the last command"));
   EXPECT_TRUE(anyLineContains(rig.log, "disarmed"));
@@ -192,7 +192,7 @@ TEST(ControlLoop, OneLateSampleIsBridgedWithoutDisarming) {
   const CycleRecord& back = rig.loop.step(period_s * cycle++);
   EXPECT_EQ(back.mode, GuardMode::kActive);
   // the attitude integral sees the real gap (two periods), not one
-  EXPECT_NEAR(back.controller_dt_s, 2 * period_s, 1e-9);
+  EXPECT_NEAR(back.controller_dt_s, 2 * period_s, test::kCycleGridTimeTol_s);
   EXPECT_EQ(rig.loop.counters().disarmed_cycles, 0u);
 }
 

@@ -83,7 +83,7 @@ TEST(Px4Odometry, NedFrdBecomesWorldZUpAndBodyFlu) {
   EXPECT_NEAR(state.w_B.x(), 0.01, test::kFloat32RelTol);
   EXPECT_NEAR(state.w_B.y(), -0.02, test::kFloat32RelTol);
   EXPECT_NEAR(state.w_B.z(), -0.03, test::kFloat32RelTol);
-  EXPECT_NEAR(state.tilt_rad, 0.3, 0.0);
+  EXPECT_NEAR(state.tilt_rad, 0.3, test::kExactTol);
 }
 
 TEST(Px4Odometry, UnusableMessagesAreRefusedAndCounted) {

@@ -165,7 +165,7 @@ TEST(Ax12aEmulator, MovesAtDatasheetSpeed) {
   Ax12aEmulator servo(ax12aAt(100));
   // 59 rpm = 354 deg/s = 1207 ticks/s at 1023 ticks per 300 deg
   const double expected_ticks_s = 59.0 * 6.0 * 1023.0 / 300.0;
-  EXPECT_NEAR(servo.speed_ticks_s(), expected_ticks_s, 1e-9);
+  EXPECT_NEAR(servo.speed_ticks_s(), expected_ticks_s, test::kDatasheetSpeedTol_ticks_s);
   SerialTransport port(portOf(servo));
   Protocol1Bus bus(port, busParams(kPatientTimeout_s));
   write16(bus, 1, ax::kTorqueEnable, 1, 1);
@@ -175,7 +175,8 @@ TEST(Ax12aEmulator, MovesAtDatasheetSpeed) {
   EXPECT_EQ(value(bus.read(1, ax::kPresentPosition, 2, 0)), 700u);
   // Moving Speed 300 x 0.111 rpm = 33.3 rpm: slower
   write16(bus, 1, ax::kMovingSpeed, 300, 2);
-  EXPECT_NEAR(servo.speed_ticks_s(), 300 * 0.111 * 6.0 * 1023.0 / 300.0, 1e-9);
+  EXPECT_NEAR(servo.speed_ticks_s(), 300 * 0.111 * 6.0 * 1023.0 / 300.0,
+              test::kDatasheetSpeedTol_ticks_s);
   write16(bus, 1, ax::kGoalPosition, 500, 2);
   const double slow_s = secondsUntilStopped(bus, 1, ax::kMoving, 3.0);
   EXPECT_NEAR(slow_s, 200.0 / servo.speed_ticks_s(),
@@ -258,7 +259,7 @@ TEST(Xl430Emulator, MovesAtDatasheetSpeedInExtendedMode) {
   // the factory Velocity Limit caps the 61 rpm no-load speed: 265 x 0.229 = 60.685 rpm,
   // x 4096 ticks / 60 s = 4142.8 ticks/s (1.01 mm/s of plate on the M6 screw)
   const double expected_ticks_s = 265 * 0.229 * 4096.0 / 60.0;
-  EXPECT_NEAR(servo.speed_ticks_s(), expected_ticks_s, 1e-9);
+  EXPECT_NEAR(servo.speed_ticks_s(), expected_ticks_s, test::kDatasheetSpeedTol_ticks_s);
   SerialTransport port(portOf(servo));
   Protocol2Bus bus(port, busParams(kPatientTimeout_s));
   write16(bus, 1, xl::kOperatingMode, xl430::operating_mode::kExtendedPosition, 1);
@@ -270,7 +271,7 @@ TEST(Xl430Emulator, MovesAtDatasheetSpeedInExtendedMode) {
   EXPECT_EQ(static_cast<std::int32_t>(value(bus.read(1, xl::kPresentPosition, 4, 0))), goal);
   // Profile Velocity 100 x 0.229 rpm bounds the speed
   write16(bus, 1, xl::kProfileVelocity, 100, 4);
-  EXPECT_NEAR(servo.speed_ticks_s(), 100 * 0.229 * 4096.0 / 60.0, 1e-9);
+  EXPECT_NEAR(servo.speed_ticks_s(), 100 * 0.229 * 4096.0 / 60.0, test::kDatasheetSpeedTol_ticks_s);
 }
 
 TEST(Xl430Emulator, InjectedFaultsShowOnTheWire) {

@@ -41,8 +41,8 @@ TEST(TiltServoMap, KnownPoints) {
   // 1023 ticks over 300 deg: 90 deg is 306.9 ticks
   EXPECT_EQ(tiltToAx12aGoal_ticks(90 * kDeg, p), 512 + 307);
   EXPECT_EQ(tiltToAx12aGoal_ticks(-90 * kDeg, p), 512 - 307);
-  EXPECT_NEAR(ax12aPositionToTilt_rad(512, p), 0.0, 1e-15);
-  EXPECT_NEAR(tiltPerTick_rad(p), 300.0 / 1023.0 * kDeg, 1e-15);
+  EXPECT_NEAR(ax12aPositionToTilt_rad(512, p), 0.0, test::kUnitMapTol);
+  EXPECT_NEAR(tiltPerTick_rad(p), 300.0 / 1023.0 * kDeg, test::kUnitMapTol);
 }
 
 TEST(TiltServoMap, GearRatioAndDirection) {
@@ -53,7 +53,7 @@ TEST(TiltServoMap, GearRatioAndDirection) {
   // 30 deg of tilt is 45 deg of servo, the other way round
   EXPECT_EQ(tiltToAx12aGoal_ticks(30 * kDeg, p),
             512 - static_cast<int>(std::lround(45 * 1023 / 300.0)));
-  EXPECT_NEAR(tiltPerTick_rad(p), 300.0 / 1023.0 * kDeg / 1.5, 1e-15);
+  EXPECT_NEAR(tiltPerTick_rad(p), 300.0 / 1023.0 * kDeg / 1.5, test::kUnitMapTol);
 }
 
 TEST(TiltServoMap, RoundTripWithinOneTick) {
@@ -65,7 +65,7 @@ TEST(TiltServoMap, RoundTripWithinOneTick) {
       const int ticks = tiltToAx12aGoal_ticks(tilt, p);
       // rounding to the nearest tick loses at most half a tick
       EXPECT_LE(std::fabs(ax12aPositionToTilt_rad(ticks, p) - tilt),
-                0.5 * tiltPerTick_rad(p) + 1e-12);
+                0.5 * tiltPerTick_rad(p) + test::kTiltRoundTripSlack_rad);
     }
     for (int ticks = tiltToAx12aGoal_ticks(p.tilt_min_rad, p);
          ticks <= tiltToAx12aGoal_ticks(p.tilt_max_rad, p); ++ticks) {
@@ -102,21 +102,22 @@ TEST(PlateServoMap, KnownPoints) {
   // 1 mm per turn, 4096 ticks per turn: 0.1 m is 100 turns
   EXPECT_EQ(plateToXl430Goal_ticks(0.0, p), -12345);
   EXPECT_EQ(plateToXl430Goal_ticks(0.1, p), -12345 + 409600);
-  EXPECT_NEAR(xl430PositionToPlate_m(-12345 + 4096, p), 0.001, 1e-15);
-  EXPECT_NEAR(platePerTick_m(p), 0.001 / 4096, 1e-18);
+  EXPECT_NEAR(xl430PositionToPlate_m(-12345 + 4096, p), 0.001, test::kUnitMapTol);
+  EXPECT_NEAR(platePerTick_m(p), 0.001 / 4096, test::kPlatePerTickTol_m);
 }
 
 TEST(PlateServoMap, RoundTripWithinOneTick) {
   const PlateServoMapParams p = plateMap();
   for (double l = 0.0; l <= p.plate_max_m; l += 0.000731) {
     const std::int32_t ticks = plateToXl430Goal_ticks(l, p);
-    EXPECT_LE(std::fabs(xl430PositionToPlate_m(ticks, p) - l), 0.5 * platePerTick_m(p) + 1e-15);
+    EXPECT_LE(std::fabs(xl430PositionToPlate_m(ticks, p) - l),
+              0.5 * platePerTick_m(p) + test::kUnitMapTol);
     EXPECT_EQ(plateToXl430Goal_ticks(xl430PositionToPlate_m(ticks, p), p), ticks);
   }
   PlateServoMapParams reversed = p;
   reversed.direction = -1;
   EXPECT_EQ(plateToXl430Goal_ticks(0.05, reversed), -12345 - 204800);
-  EXPECT_NEAR(xl430PositionToPlate_m(-12345 - 204800, reversed), 0.05, 1e-15);
+  EXPECT_NEAR(xl430PositionToPlate_m(-12345 - 204800, reversed), 0.05, test::kUnitMapTol);
 }
 
 TEST(PlateServoMap, LimitsAreEnforcedWithClearErrors) {
@@ -154,7 +155,7 @@ TEST(Px4MotorMap, RoundTripThroughFloat32) {
   for (double omega = 0.0; omega <= 1151.0; omega += 7.3) {
     const auto control = static_cast<float>(rotorSpeedToPx4MotorControl(omega, p));
     const double back = px4MotorControlToRotorSpeed_rad_s(control, p);
-    EXPECT_NEAR(back, omega, 1151.0 * test::kFloat32RelTol);
+    EXPECT_NEAR(back, omega, p.max_rotor_speed_rad_s * test::kFloat32RelTol);
   }
 }
 
@@ -182,12 +183,12 @@ TEST(Px4MotorMap, ThrustModelFactorMatchesPx4) {
     for (double thrust = 0.0; thrust <= 1.0; thrust += 0.05) {
       const double signal = px4ThrustToSignal(thrust, f);
       EXPECT_GE(signal, 0.0);
-      EXPECT_LE(signal, 1.0 + 1e-12);
-      EXPECT_NEAR(px4SignalToThrust(std::min(signal, 1.0), f), thrust, 1e-12);
+      EXPECT_LE(signal, 1.0 + test::kThrustCurveTol);
+      EXPECT_NEAR(px4SignalToThrust(std::min(signal, 1.0), f), thrust, test::kThrustCurveTol);
     }
   }
   // f = 1: thrust quadratic in the signal, so the signal is linear in rotor speed
-  EXPECT_NEAR(px4ThrustToSignal(0.25, 1.0), 0.5, 1e-12);
+  EXPECT_NEAR(px4ThrustToSignal(0.25, 1.0), 0.5, test::kThrustCurveTol);
   EXPECT_THROW(px4ThrustToSignal(0.5, 1.5), std::invalid_argument);
   EXPECT_THROW(px4SignalToThrust(1.5, 0.5), std::out_of_range);
 }

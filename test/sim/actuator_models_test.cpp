@@ -18,9 +18,6 @@ using controller::RotorArray;
 
 constexpr double kDt_s = 0.001;
 using controller::kPi;
-// The lag is discretised exactly: after n steps the response is 1 - exp(-n dt / tau) to
-// round-off of n multiplications.
-constexpr double kExactDiscretisationTolerance = 1e-9;
 constexpr double kOmegaMin_rad_s = 50.0;
 constexpr double kOmegaMax_rad_s = 1150.0;
 
@@ -38,14 +35,15 @@ TEST(MotorModel, FirstOrderLagWithSeparateUpAndDownTimeConstants) {
   const int up_steps = static_cast<int>(std::lround(params.tau_up_s / kDt_s));
   for (int n = 0; n < up_steps; ++n) motors.step(filled(800.0));
   const double after_tau_up = 500.0 + 300.0 * (1.0 - std::exp(-up_steps * kDt_s / params.tau_up_s));
-  EXPECT_NEAR(motors.speeds_rad_s()[0], after_tau_up, kExactDiscretisationTolerance);
-  EXPECT_NEAR(after_tau_up, 500.0 + 300.0 * (1.0 - std::exp(-1.0)), 1e-9);
+  EXPECT_NEAR(motors.speeds_rad_s()[0], after_tau_up, test::kExactDiscretisationTolerance);
+  EXPECT_NEAR(after_tau_up, 500.0 + 300.0 * (1.0 - std::exp(-1.0)),
+              test::kOneTimeConstantTol_rad_s);
 
   motors.reset(filled(800.0));
   const int down_steps = static_cast<int>(std::lround(params.tau_down_s / kDt_s));
   for (int n = 0; n < down_steps; ++n) motors.step(filled(500.0));
   EXPECT_NEAR(motors.speeds_rad_s()[7], 800.0 - 300.0 * (1.0 - std::exp(-1.0)),
-              kExactDiscretisationTolerance);
+              test::kExactDiscretisationTolerance);
   // spin-down is slower than spin-up (tau_down > tau_up)
   EXPECT_GT(params.tau_down_s, params.tau_up_s);
 }
@@ -90,8 +88,9 @@ TEST(MotorModel, RejectsBadParameters) {
 TEST(Servo, DatasheetRates) {
   // AX-12A 59 rev/min at 12 V, gear 1:1; XL430 61 rev/min at 12 V capped by its factory
   // Velocity Limit (265 x 0.229 rev/min), x 1 mm per turn
-  EXPECT_NEAR(tiltServoDefaults().max_rate, 59.0 * 2.0 * kPi / 60.0, 1e-12);
-  EXPECT_NEAR(plateServoDefaults().max_rate, 265 * 0.229 / 60.0 * 1e-3, 1e-15);
+  EXPECT_NEAR(tiltServoDefaults().max_rate, 59.0 * 2.0 * kPi / 60.0, test::kDatasheetRateTol_rad_s);
+  EXPECT_NEAR(plateServoDefaults().max_rate, 265 * 0.229 / 60.0 * 1e-3,
+              test::kDatasheetRateTol_m_s);
 }
 
 TEST(Servo, GoalMovesAtTheRateLimitAndStopsAtTheTarget) {
@@ -102,8 +101,8 @@ TEST(Servo, GoalMovesAtTheRateLimitAndStopsAtTheTarget) {
   const double target = 1.0;
   const int steps = 100;
   for (int n = 0; n < steps; ++n) servo.step(target, kDt_s);
-  EXPECT_NEAR(servo.goal(), steps * kDt_s * params.max_rate, 1e-12);
-  EXPECT_NEAR(servo.goalRate(), params.max_rate, 1e-9);
+  EXPECT_NEAR(servo.goal(), steps * kDt_s * params.max_rate, test::kRateLimitedGoalTol_rad);
+  EXPECT_NEAR(servo.goalRate(), params.max_rate, test::kRateLimitedRateTol_rad_s);
   for (int n = 0; n < 1000; ++n) servo.step(target, kDt_s);
   EXPECT_DOUBLE_EQ(servo.goal(), target);
   EXPECT_DOUBLE_EQ(servo.goalRate(), 0.0);
@@ -173,13 +172,13 @@ TEST(Estimator, NoiseHasTheConfiguredStandardDeviation) {
     sum_R2 += std::pow(s.R_WB(1, 0), 2);
   }
   // the sample standard deviation of N normals has relative spread 1/sqrt(2N) = 0.5 %: allow
-  // 4 of those
-  const double relative = 4.0 / std::sqrt(2.0 * samples);
+  // kSigmas of those
+  const double relative = test::kSigmas / std::sqrt(2.0 * samples);
   EXPECT_NEAR(std::sqrt(sum_p2 / samples) / params.position_noise_m, 1.0, relative);
   EXPECT_NEAR(std::sqrt(sum_w2 / samples) / params.angular_velocity_noise_rad_s, 1.0, relative);
   EXPECT_NEAR(std::sqrt(sum_R2 / samples) / params.attitude_noise_rad, 1.0, relative);
-  // zero mean: the mean of N samples spreads by sigma / sqrt(N); allow 4 of those
-  EXPECT_NEAR(sum_p / samples, 0.0, 4.0 * params.position_noise_m / std::sqrt(samples));
+  // zero mean: the mean of N samples spreads by sigma / sqrt(N); allow kSigmas of those
+  EXPECT_NEAR(sum_p / samples, 0.0, test::kSigmas * params.position_noise_m / std::sqrt(samples));
 }
 
 TEST(Estimator, SameSeedSameSequenceOtherSeedOther) {

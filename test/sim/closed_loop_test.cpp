@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/angles.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "closed_loop_support.hpp"
@@ -123,7 +124,7 @@ TEST(ClosedLoop, PositionStepOvershootWithinWhatTheGainsPredict) {
       "plant's lags %.2f %%)\n",
       100.0 * overshoot, 100.0 * textbook, zeta, 100.0 * predicted);
   // the reduced model without lags is the textbook second-order system
-  EXPECT_NEAR(ideal.step(kStep_m, kStepDuration_s).overshoot, textbook, 0.002);
+  EXPECT_NEAR(ideal.step(kStep_m, kStepDuration_s).overshoot, textbook, test::kSampledOvershootTol);
   EXPECT_LE(overshoot, predicted);
   EXPECT_GT(overshoot, 0.5 * textbook);  // the loop really is the underdamped one of the paper
   EXPECT_LT((loop.plant.trueState().p_WB_W - ref.p_W).norm(), kStepSettledBudget_m);

@@ -109,9 +109,11 @@ TEST(TiltDrive, DeadZoneThenPLawWithBackEmfDampingAndStall) {
   EXPECT_DOUBLE_EQ(drive.deadZone_rad(), dz);
   EXPECT_EQ(drive.torque_Nm(dz * 0.99, 0.0, 0.0), 0.0);
   EXPECT_EQ(drive.torque_Nm(-dz * 0.99, 0.0, 5.0), 0.0);  // no damping while disengaged
-  EXPECT_NEAR(drive.torque_Nm(dz + 0.02, 0.0, 0.0), p.stiffness_Nm_per_rad * 0.02, 1e-12);
+  EXPECT_NEAR(drive.torque_Nm(dz + 0.02, 0.0, 0.0), p.stiffness_Nm_per_rad * 0.02,
+              test::kDriveTorqueTol_Nm);
   EXPECT_NEAR(drive.torque_Nm(-dz - 0.02, 0.0, 0.1),
-              -p.stiffness_Nm_per_rad * 0.02 - p.damping_Nm_s_per_rad * 0.1, 1e-12);
+              -p.stiffness_Nm_per_rad * 0.02 - p.damping_Nm_s_per_rad * 0.1,
+              test::kDriveTorqueTol_Nm);
   EXPECT_DOUBLE_EQ(drive.torque_Nm(1.0, 0.0, 0.0), p.stall_torque_Nm);
   EXPECT_DOUBLE_EQ(drive.torque_Nm(-1.0, 0.0, 0.0), -p.stall_torque_Nm);
 }
@@ -119,9 +121,11 @@ TEST(TiltDrive, DeadZoneThenPLawWithBackEmfDampingAndStall) {
 TEST(TiltDrive, GoalsRoundToTheServosResolution) {
   const TiltDrive drive;  // 300 deg / 1024
   const double unit = 300.0 / 1024.0 * kPi / 180.0;
-  EXPECT_NEAR(drive.quantizedGoal_rad(0.4 * unit), 0.0, 1e-15);
-  EXPECT_NEAR(drive.quantizedGoal_rad(0.6 * unit), unit, 1e-6);
-  EXPECT_NEAR(drive.quantizedGoal_rad(-10.4 * unit), -10.0 * unit, 1e-5);
+  EXPECT_NEAR(drive.quantizedGoal_rad(0.4 * unit), 0.0, test::kQuantizedZeroTol_rad);
+  EXPECT_NEAR(drive.quantizedGoal_rad(0.6 * unit), unit, test::kTypedResolutionTol_rad_per_step);
+  const double steps = 10.0;
+  EXPECT_NEAR(drive.quantizedGoal_rad(-(steps + 0.4) * unit), -steps * unit,
+              steps * test::kTypedResolutionTol_rad_per_step);
   TiltDriveParams bad;
   bad.backlash_rad = -0.001;
   EXPECT_THROW(TiltDrive{bad}, std::invalid_argument);
@@ -214,7 +218,7 @@ TEST(RotorTopSpeed, PlantClampsAtItsOwnMaximum) {
   Plant plant(defaultScenePath(), config);
   const double hover_rad_s = std::sqrt(config.vehicle.mass.m_kg * controller::kGravity_m_s2 /
                                        (8.0 * config.vehicle.rotor.kt_N_s2));
-  EXPECT_NEAR(plant.maxRotorSpeed_rad_s(), hover_rad_s / 0.707, 1e-9);
+  EXPECT_NEAR(plant.maxRotorSpeed_rad_s(), hover_rad_s / 0.707, test::kRotorTopSpeedTol_rad_s);
   controller::ActuatorCommand full;
   full.tilt_rad = 0.0;
   full.plate_position_m = 0.0;

@@ -115,9 +115,9 @@ TEST(MassProperties, InertiaGrowsAsAPointMassPlateOnTheVehicle) {
   f.pose(l, 0.0);
   const Eigen::Matrix3d I1 = compositeInertiaAboutCom_W(f.m.get(), f.d.get(), f.base);
   const double expected = mass.mS_kg * (1.0 - mass.mS_kg / mass.m_kg);
-  EXPECT_NEAR((I1(1, 1) - I0(1, 1)) / (l * l), expected, 1e-9);
-  EXPECT_NEAR((I1(2, 2) - I0(2, 2)) / (l * l), expected, 1e-9);
-  EXPECT_NEAR(I1(0, 0) - I0(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR((I1(1, 1) - I0(1, 1)) / (l * l), expected, kParallelAxisSlopeTol_kg);
+  EXPECT_NEAR((I1(2, 2) - I0(2, 2)) / (l * l), expected, kParallelAxisSlopeTol_kg);
+  EXPECT_NEAR(I1(0, 0) - I0(0, 0), 0.0, kAxialShiftIxxTol_kg_m2);
 }
 
 }  // namespace

@@ -117,7 +117,8 @@ TEST(Plant, EstimateIsDelayedTruth) {
   EXPECT_LT(plant.state().p_WB_W.z(), 1.0);
   EXPECT_GT(plant.state().p_WB_W.z(), plant.trueState().p_WB_W.z());
   EXPECT_NEAR(plant.state().v_WB_W.z() - plant.trueState().v_WB_W.z(),
-              controller::kGravity_m_s2 * latency_s, 0.05 * controller::kGravity_m_s2 * latency_s);
+              controller::kGravity_m_s2 * latency_s,
+              test::kLatencyLagRelTol * controller::kGravity_m_s2 * latency_s);
 }
 
 TEST(Plant, NanCommandsHoldServosAndDisarmRotors) {
@@ -158,7 +159,7 @@ TEST(Plant, TiltServoFollowsAtTheAx12aRate) {
   // reached after 0.5 rad / 6.18 rad/s = 81 ms; the PD (30 Hz, damping 0.65) settles in ~40 ms
   for (int n = 0; n < 40; ++n) plant.step(c);
   EXPECT_DOUBLE_EQ(plant.tiltGoal_rad(), 0.5);
-  EXPECT_NEAR(plant.trueState().tilt_rad, 0.5, 0.01);
+  EXPECT_NEAR(plant.trueState().tilt_rad, 0.5, test::kTiltFollowTol_rad);
 }
 
 TEST(Plant, PlateServoFollowsAtTheLeadScrewRate) {
@@ -166,9 +167,10 @@ TEST(Plant, PlateServoFollowsAtTheLeadScrewRate) {
   ActuatorCommand c = hoverCommand(plant);
   c.plate_position_m = 0.05;
   for (int n = 0; n < 250; ++n) plant.step(c);  // 1 s
-  EXPECT_NEAR(plant.plateGoal_m(), plant.config().plate_servo.max_rate * 1.0, 1e-9);
+  EXPECT_NEAR(plant.plateGoal_m(), plant.config().plate_servo.max_rate * 1.0,
+              test::kPlateGoalTol_m);
   // the stiff screw drive tracks the moving goal to a few micrometres
-  EXPECT_NEAR(plant.trueState().plate_position_m, plant.plateGoal_m(), 1e-5);
+  EXPECT_NEAR(plant.trueState().plate_position_m, plant.plateGoal_m(), test::kPlateTrackingTol_m);
 }
 
 TEST(Plant, WallPoseAndContactDirection) {
@@ -181,7 +183,7 @@ TEST(Plant, WallPoseAndContactDirection) {
   const EeContact& contact = plant.eeContact();
   ASSERT_TRUE(contact.in_contact);
   EXPECT_GT(contact.normal_force_N, 0.0);  // the EE pushes into the wall (+x_S)
-  EXPECT_NEAR(contact.penetration_m, 0.001, 1e-9);
+  EXPECT_NEAR(contact.penetration_m, 0.001, aerobull::test::kKinematicsTol);
   EXPECT_FALSE(plant.crashed());
 
   // inclined: x_S = Ry(inclination) e1, and the wall plane's normal (its z) faces the vehicle

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "../common/tolerances.hpp"
+
 namespace aerobull::scenarios {
 namespace {
 
@@ -26,12 +28,12 @@ RunRecord run(double force) {
 TEST(Golden, BandFromSeedsAndRoundTrip) {
   const Golden g = makeGolden("t", {1, 2, 3}, {run(13.0), run(13.2), run(12.8)}, "cmd");
   // sample std of {13, 13.2, 12.8} is 0.2: band 4 x 0.2 = 0.8 N
-  EXPECT_NEAR(g.phases[0].values[0].band, 0.8, 1e-9);
-  EXPECT_NEAR(g.phases[0].values[1].band, 0.01, 1e-12) << "floor when seeds agree";
+  EXPECT_NEAR(g.phases[0].values[0].band, 0.8, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(g.phases[0].values[1].band, 0.01, test::kPickedValueTol) << "floor when seeds agree";
   const std::string path = ::testing::TempDir() + "golden_test.json";
   std::ofstream(path) << goldenJson(g);
   const Golden back = loadGolden(path);
-  EXPECT_NEAR(back.phases[0].values[0].value, 13.0, 1e-4);
+  EXPECT_NEAR(back.phases[0].values[0].value, 13.0, test::kGoldenDecimalsTol);
   EXPECT_TRUE(compareWithGolden(back, run(13.7)).empty());
   const auto off = compareWithGolden(back, run(14.0));
   ASSERT_EQ(off.size(), 1u);
@@ -48,8 +50,8 @@ TEST(Golden, OscillationFiguresAndVerdictArePinned) {
   EXPECT_TRUE(g.phases[0].oscillation_verdict.empty()) << "seeds disagree: not checked";
   g = makeGolden("t", {1, 2}, {run(13.0), run(13.0)}, "cmd");
   EXPECT_EQ(g.phases[0].oscillation_verdict, "stable");
-  EXPECT_NEAR(g.phases[0].values[3].value, 13.5, 1e-9);  // force_p99_N
-  EXPECT_NEAR(g.phases[0].values[4].band, 0.05, 1e-12) << "amplitude floor";
+  EXPECT_NEAR(g.phases[0].values[3].value, 13.5, test::kBuiltSampleStatTol);  // force_p99_N
+  EXPECT_NEAR(g.phases[0].values[4].band, 0.05, test::kPickedValueTol) << "amplitude floor";
   const auto off = compareWithGolden(g, other);
   ASSERT_EQ(off.size(), 1u);
   EXPECT_EQ(off[0].rfind("phase push: oscillation verdict oscillating (), golden stable", 0), 0u)

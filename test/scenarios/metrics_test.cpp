@@ -8,6 +8,7 @@
 #include <functional>
 #include <random>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 
 namespace aerobull::scenarios {
@@ -40,10 +41,11 @@ std::vector<Sample> samples(double amplitude_N, bool contact) {
 TEST(Metrics, SteadyPushIsStableWithItsStatistics) {
   const auto m =
       computePhaseMetrics(pushScenario(), 0, samples(0.2, true), 0.0, Failure::kNone, true);
-  EXPECT_NEAR(m.force_mean_N, 13.0, 0.01);
-  EXPECT_NEAR(m.force_std_N, 0.2 / std::sqrt(2.0), 0.01);  // std of a sine is A / sqrt 2
-  EXPECT_NEAR(m.omega_ratio_max_back, 0.7, 1e-12);
-  EXPECT_NEAR(m.omega_ratio_max_front, 0.4, 1e-12);
+  EXPECT_NEAR(m.force_mean_N, 13.0, test::kPhaseForceFigureTol_N);
+  // std of a sine is A / sqrt 2
+  EXPECT_NEAR(m.force_std_N, 0.2 / std::sqrt(2.0), test::kPhaseForceFigureTol_N);
+  EXPECT_NEAR(m.omega_ratio_max_back, 0.7, test::kPickedValueTol);
+  EXPECT_NEAR(m.omega_ratio_max_front, 0.4, test::kPickedValueTol);
   EXPECT_EQ(m.samples, 1500);  // 6 s after the 4 s settle at 250 Hz
   EXPECT_TRUE(m.stable) << m.verdict;
 }
@@ -68,7 +70,6 @@ constexpr double kNoiseStd = 0.05;                     // kForceNoiseStdShippedM
 constexpr double kFreqTolHz = 0.02;                    // 6 s window, refined FFT peak
 constexpr double kNoisePeakExcessMax = 4 * kNoiseStd;  // noise's part of a half p-p, N = 1500
 constexpr double kGrowthTolPerS = 0.03;                // log-fit of ~24 peaks
-constexpr double kStatTol = 1e-9;                      // exact figures of built samples
 
 // 10 s of phase 0 with force(t), deterministic Gaussian noise of kNoiseStd when `noisy`
 std::vector<Sample> phaseSamples(const std::function<double(double)>& force, bool noisy) {
@@ -105,7 +106,7 @@ TEST(PhaseOscillation, GrowingSineIsUnstableWithItsGrowthRate) {
         return 13.0 + 0.3 * std::exp(sigma * (t - kSettle)) * std::sin(2 * kPi * 2.0 * t);
       },
       true));
-  EXPECT_NEAR(m.settled.force.freq_Hz, 2.0, 0.05);  // a growing sine's peak is wider
+  EXPECT_NEAR(m.settled.force.freq_Hz, 2.0, test::kGrowingSineFreqTol_Hz);
   EXPECT_NEAR(m.settled.force.envelope_growth_per_s, sigma, kGrowthTolPerS);
   EXPECT_EQ(m.oscillation_verdict, "unstable") << m.oscillation_verdict_reason;
 }
@@ -114,8 +115,8 @@ TEST(PhaseOscillation, FlatNoisyForceIsStable) {
   const auto m = metricsOf(phaseSamples([](double) { return 13.0; }, true));
   EXPECT_LT(m.settled.force.amplitude, 6 * kNoiseStd);
   EXPECT_EQ(m.oscillation_verdict, "stable") << m.oscillation_verdict_reason;
-  EXPECT_NEAR(m.settled.force_mean_N, m.force_mean_N, 1e-9);
-  EXPECT_NEAR(m.settled.force_std_N, m.force_std_N, 1e-9);
+  EXPECT_NEAR(m.settled.force_mean_N, m.force_mean_N, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.force_std_N, m.force_std_N, test::kBuiltSampleStatTol);
   EXPECT_EQ(m.settled.samples, m.samples);
 }
 
@@ -167,9 +168,9 @@ TEST(PhaseOscillation, AttitudeErrorPerAxisWrapsYaw) {
   }
   v[2250].attitude_deg[0] = 4.0;  // t = 9 s, in the settled window: roll error 6
   const auto m = metricsOf(v);
-  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[0], 6.0, kStatTol);
-  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[1], 0.5, kStatTol);
-  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[2], 2.0, kStatTol);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[0], 6.0, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[1], 0.5, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.attitude_error_max_axis_deg[2], 2.0, test::kBuiltSampleStatTol);
 }
 
 TEST(PhaseOscillation, StartTransientShowsInTheWholePhaseOnly) {
@@ -177,13 +178,13 @@ TEST(PhaseOscillation, StartTransientShowsInTheWholePhaseOnly) {
   for (Sample& s : v)
     if (s.time_s < 1.0) s.rotor_ratio[2] = 0.95;  // a back rotor peaks during the transient
   const auto m = metricsOf(v);
-  EXPECT_NEAR(m.whole_phase.force_max_N, 23.0, kStatTol);
-  EXPECT_NEAR(m.settled.force_max_N, 13.0, kStatTol);
-  EXPECT_NEAR(m.whole_phase.force_min_N, 13.0, kStatTol);
-  EXPECT_NEAR(m.whole_phase.omega_ratio_max_back, 0.95, kStatTol);
-  EXPECT_NEAR(m.settled.omega_ratio_max_back, 0.7, kStatTol);
-  EXPECT_NEAR(m.settled.omega_ratio_p99_back, 0.7, kStatTol);
-  EXPECT_NEAR(m.settled.omega_ratio_p99_front, 0.4, kStatTol);
+  EXPECT_NEAR(m.whole_phase.force_max_N, 23.0, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.force_max_N, 13.0, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.whole_phase.force_min_N, 13.0, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.whole_phase.omega_ratio_max_back, 0.95, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_max_back, 0.7, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_p99_back, 0.7, test::kBuiltSampleStatTol);
+  EXPECT_NEAR(m.settled.omega_ratio_p99_front, 0.4, test::kBuiltSampleStatTol);
   EXPECT_GT(m.whole_phase.force_p99_N, m.settled.force_p99_N);
   EXPECT_EQ(m.whole_phase.samples, 2500);
   EXPECT_EQ(m.settled.samples, 1500);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 
@@ -31,9 +32,8 @@ TEST(Runner, PushSettlesAtImpedanceForce) {
   EXPECT_TRUE(push.stable) << push.verdict;
   EXPECT_DOUBLE_EQ(push.contact_fraction, 1.0);
   // static balance of the impedance: F = K_x delta_p = 22 x 0.6 = 13.2 N, less the EE
-  // spring's share (series stiffness K k_ee/(K + k_ee), 0.7 % for 3000 N/m) and whatever the
-  // contact point moved while the EE compressed: within 3 %
-  EXPECT_NEAR(push.force_mean_N, 13.2, 0.03 * 13.2);
+  // spring's share and whatever the contact point moved while the EE compressed
+  EXPECT_NEAR(push.force_mean_N, 13.2, test::kImpedanceForceRelTol * 13.2);
   EXPECT_EQ(r.record.samples.size(), static_cast<std::size_t>(9.0 / 0.004));
 }
 

@@ -27,7 +27,7 @@ TEST(AnalysisJacobian, LinearMapIsRecoveredToRoundOff) {
   const double x_inf = x0.cwiseAbs().maxCoeff() + step.maxCoeff();
   const double tol = 4 * kEps * A.cwiseAbs().rowwise().sum().maxCoeff() * x_inf / step.minCoeff();
   EXPECT_LT((J - A).cwiseAbs().maxCoeff(), tol);
-  EXPECT_LT(tol, 1e-8);  // the check is sharp against the O(1e-2) off-diagonal entries
+  EXPECT_LT(tol, test::kSharpAffineJacobianTol);
 
   // and through the modal analysis the finite-difference map gives the closed-form pole
   const auto modes = modalAnalysis(J, kPeriod_s, {"x", "vx"}, Eigen::Vector2d(1, 1));
@@ -50,7 +50,7 @@ TEST(AnalysisJacobian, NonlinearMapWithinTruncationBound) {
   const double tol = h * h / 6 * std::exp(x0[1]) + 4 * kEps * f(x0).cwiseAbs().maxCoeff() / h;
   EXPECT_LT((J - exact).cwiseAbs().maxCoeff(), tol);
   // a forward difference would err by h / 2 |f''| ~ 3e-5: the bound tells them apart
-  EXPECT_LT(tol, 1e-8);
+  EXPECT_LT(tol, test::kCentralDifferenceBoundMax);
 }
 
 TEST(AnalysisJacobian, StepIsTheLargerOfAbsoluteAndRelative) {
@@ -65,12 +65,12 @@ TEST(AnalysisJacobian, StepIsTheLargerOfAbsoluteAndRelative) {
   const Eigen::MatrixXd J =
       centralDifferenceJacobian(spy, x0, Eigen::Vector2d(1e-3, 1e-3), rel_step);
   ASSERT_EQ(calls.size(), 4u);
-  EXPECT_NEAR(calls[0][0] - x0[0], 1.0, 1e6 * kEps);  // rel 1e-6 x 1e6 = 1 > 1e-3
-  EXPECT_NEAR(x0[0] - calls[1][0], 1.0, 1e6 * kEps);
-  EXPECT_NEAR(calls[2][1] - x0[1], 1e-3, kEps);  // x0 = 0: the absolute step holds
+  EXPECT_NEAR(calls[0][0] - x0[0], 1.0, kEps * x0[0]);  // rel 1e-6 x 1e6 = 1 > 1e-3
+  EXPECT_NEAR(x0[0] - calls[1][0], 1.0, kEps * x0[0]);  // one rounding of x0 +- h
+  EXPECT_NEAR(calls[2][1] - x0[1], 1e-3, kEps);         // x0 = 0: the absolute step holds
   EXPECT_NEAR(x0[1] - calls[3][1], 1e-3, kEps);
-  EXPECT_NEAR(calls[0][1], x0[1], 0.0);  // one component at a time
-  EXPECT_LT((J - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 1e3 * kEps);
+  EXPECT_NEAR(calls[0][1], x0[1], test::kExactTol);  // one component at a time
+  EXPECT_LT((J - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), test::kIdentityJacobianTol);
 }
 
 TEST(AnalysisJacobian, RejectsBadInput) {

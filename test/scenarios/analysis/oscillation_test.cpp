@@ -122,7 +122,8 @@ TEST(AnalysisOscillation, SustainedSinusoidAmplitudeAndRms) {
   EXPECT_NEAR(o.amplitude, amplitude, e_max + line + amplitude * w * w * kDt_s * kDt_s / 8);
   EXPECT_NEAR(o.rms, amplitude / std::sqrt(2.0), e_rms + line);
   // the removed slope is the noise's plus the cosine's -6 A / ((n^2 - 1) dt), exactly
-  EXPECT_NEAR(o.trend_per_s, coef[1] - 6 * amplitude / ((double(n) * n - 1) * kDt_s), 1e-9);
+  EXPECT_NEAR(o.trend_per_s, coef[1] - 6 * amplitude / ((double(n) * n - 1) * kDt_s),
+              test::kLineFitAgreementTol_per_s);
   EXPECT_NEAR(o.envelope_growth_per_s, 0.0,
               test::kSigmas * growthStd_per_s(n, amplitude, f, 0.0, noise));
 }
@@ -134,13 +135,13 @@ TEST(AnalysisOscillation, ConstantAndRampHaveNoFrequency) {
   EXPECT_EQ(c.reason, "flat");
   EXPECT_TRUE(std::isnan(c.frequency_Hz));
   EXPECT_TRUE(std::isnan(c.envelope_growth_per_s));
-  EXPECT_LT(c.amplitude, 1e-9 * 13.0);
+  EXPECT_LT(c.amplitude, test::kFlatAmplitudeRelTol * 13.0);
 
   std::vector<double> ramp(1500);
   for (std::size_t k = 0; k < ramp.size(); ++k) ramp[k] = 2.0 + 0.5 * double(k) * kDt_s;
   const Oscillation r = analyzeOscillation(ramp, kDt_s);
   EXPECT_FALSE(r.found);
-  EXPECT_NEAR(r.trend_per_s, 0.5, 1e3 * test::kEps);
+  EXPECT_NEAR(r.trend_per_s, 0.5, test::kRampSlopeTol_per_s);
 }
 
 TEST(AnalysisOscillation, WindowShorterThanTwoPeriodsHasNoFrequency) {

@@ -19,6 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::calibration::kEndToEndRelTol;
 using test::calibration::kForceNoise_N;
+using test::calibration::kImpedanceLawTol_N;
 using test::calibration::kKxRecoveryTol_N_m;
 
 const std::string kSource = AEROBULL_SOURCE_DIR;
@@ -55,7 +56,7 @@ std::string calibrationText(double target_force_N) {
 TEST(CalibrateEndToEnd, RecoversKxFromItsOwnForce) {
   const double force = forceAtPaperGain();
   // the impedance law, up to the noise-free steady-state error of the loop
-  EXPECT_NEAR(force, kPaperKx_N_m * kDeltaP_m, 0.5);
+  EXPECT_NEAR(force, kPaperKx_N_m * kDeltaP_m, kImpedanceLawTol_N);
 
   const Calibration c =
       parseCalibration(calibrationText(force), "kx_fit.yaml", ".", kScenarios, kModels);

@@ -11,6 +11,7 @@ namespace aerobull::scenarios::calibration {
 namespace {
 
 using test::calibration::kArithmeticTol;
+using test::calibration::kCostTol;
 
 PhaseMetrics phase(const std::string& name, double delta_p, double force, double front) {
   PhaseMetrics p;
@@ -79,7 +80,7 @@ TEST(Residuals, TargetsOnPhaseMetrics) {
   std::vector<Target> ts = {force, trend(+1, 0.01), trend(-1, 0.01)};
   ts[1].weight = 2.0;
   const std::vector<TargetOutcome> os = {f, up, evaluateTarget(ts[2], kPhases, true)};
-  EXPECT_NEAR(totalCost(ts, os), 1.7 * 1.7 + 2.0 * 25.0, 1e-10);
+  EXPECT_NEAR(totalCost(ts, os), 1.7 * 1.7 + 2.0 * 25.0, kCostTol);
 }
 
 TEST(Residuals, AFailedRunOrAMissingPhaseGivesThePenalty) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/model_tools/urdf_reader.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "model_test_support.hpp"
@@ -62,8 +63,6 @@ TEST(ShippedVisuals, MjcfDrawsEveryUrdfMeshWhereTheUrdfPutsIt) {
   const sim::ModelPtr model = sim::loadModel(shippedMjcf());
   const mjModel* m = model.get();
   const std::string obj_dir = sourceDir() + "/models/meshes/obj/";
-  // 1 um: the OBJ and MuJoCo's float vertices round at ~1e-8 m; a misplaced part is mm off
-  constexpr double kTolerance = 1e-6;
 
   std::vector<bool> matched(m->ngeom, false);
   int urdf_meshes = 0;
@@ -81,8 +80,8 @@ TEST(ShippedVisuals, MjcfDrawsEveryUrdfMeshWhereTheUrdfPutsIt) {
         if (matched[g] || m->geom_bodyid[g] != body || m->geom_type[g] != mjGEOM_MESH) continue;
         if (stem != mj_id2name(m, mjOBJ_MESH, m->geom_dataid[g])) continue;
         const Box got = drawnBounds(m, g);
-        if ((got.min - want.min).cwiseAbs().maxCoeff() < kTolerance &&
-            (got.max - want.max).cwiseAbs().maxCoeff() < kTolerance) {
+        if ((got.min - want.min).cwiseAbs().maxCoeff() < kMeshPlacementTol_m &&
+            (got.max - want.max).cwiseAbs().maxCoeff() < kMeshPlacementTol_m) {
           found = g;
         }
       }
@@ -96,10 +95,10 @@ TEST(ShippedVisuals, MjcfDrawsEveryUrdfMeshWhereTheUrdfPutsIt) {
       if (visual->material) {
         const urdf::Color& c = visual->material->color;
         const float* rgba = m->geom_rgba + 4 * found;
-        EXPECT_NEAR(rgba[0], c.r, 1e-6) << stem << " on " << name;
-        EXPECT_NEAR(rgba[1], c.g, 1e-6) << stem << " on " << name;
-        EXPECT_NEAR(rgba[2], c.b, 1e-6) << stem << " on " << name;
-        EXPECT_NEAR(rgba[3], c.a, 1e-6) << stem << " on " << name;
+        EXPECT_NEAR(rgba[0], c.r, kFloat32ColourTol) << stem << " on " << name;
+        EXPECT_NEAR(rgba[1], c.g, kFloat32ColourTol) << stem << " on " << name;
+        EXPECT_NEAR(rgba[2], c.b, kFloat32ColourTol) << stem << " on " << name;
+        EXPECT_NEAR(rgba[3], c.a, kFloat32ColourTol) << stem << " on " << name;
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/model_tools/description_check.hpp"
 #include "aerobull/model_tools/model_tool_error.hpp"
 #include "aerobull/model_tools/urdf_import.hpp"
@@ -17,10 +18,6 @@ namespace {
 
 using namespace test;
 namespace fs = std::filesystem;
-
-/// Mesh vertices after conversion [m]: assimp holds single precision, 6e-8 relative of at
-/// most 0.04 m is 2.4e-9 m; the OBJ prints 9 significant digits.
-constexpr double kMeshVertexTol_m = 1e-8;
 
 ImportOptions shippedImport(const std::string& out) {
   ImportOptions o;
@@ -100,11 +97,12 @@ TEST(Import, DaeAndMillimetreStlLoadInMetres) {
   const int collision = mj_name2id(m.get(), mjOBJ_MESH, "box_mm");
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_dataid[g] == visual) {
-      EXPECT_NEAR(m->geom_rbound[g], std::sqrt(0.02 * 0.02 + 0.01 * 0.01 + 0.005 * 0.005), 1e-6);
+      EXPECT_NEAR(m->geom_rbound[g], std::sqrt(0.02 * 0.02 + 0.01 * 0.01 + 0.005 * 0.005),
+                  kMeshPlacementTol_m);
     }
     if (m->geom_dataid[g] == collision) {
       EXPECT_NEAR(m->geom_rbound[g], 0.5 * std::sqrt(0.01 * 0.01 + 0.02 * 0.02 + 0.03 * 0.03),
-                  1e-6);
+                  kMeshPlacementTol_m);
     }
   }
 
@@ -120,7 +118,7 @@ TEST(Import, DaeAndMillimetreStlLoadInMetres) {
   const int body = mj_name2id(m.get(), mjOBJ_BODY, "body");
   EXPECT_EQ(m->body_parentid[body], 0);
   EXPECT_DOUBLE_EQ(m->body_pos[3 * body + 2], 0.5);
-  EXPECT_NEAR(mj_getTotalmass(m.get()), 1.2, 1e-12);
+  EXPECT_NEAR(mj_getTotalmass(m.get()), 1.2, kTypedMassSumTol_kg);
 }
 
 TEST(Import, RefusesANonEmptyOutputUnlessReplacing) {

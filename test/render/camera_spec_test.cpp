@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/render/error.hpp"
 #include "render_test_support.hpp"
 
@@ -79,7 +80,8 @@ TEST(CameraSpec, ResolvesAgainstTheModel) {
 
   const mjvCamera free = resolveCamera(sim->m, CameraSpec::free({0, 0, 0}, 0.0, 45, -30));
   EXPECT_EQ(free.type, mjCAMERA_FREE);
-  EXPECT_NEAR(free.distance, 1.5 * sim->m->stat.extent, 1e-12);  // <= 0: MuJoCo's default
+  // a distance <= 0 asks for MuJoCo's default
+  EXPECT_NEAR(free.distance, 1.5 * sim->m->stat.extent, test::kFreeCameraDistanceTol_m);
 }
 
 TEST(CameraSpec, MissingNamesAreClearErrors) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/render/error.hpp"
 #include "aerobull/render/overlays.hpp"
 #include "aerobull/render/still.hpp"
@@ -103,7 +104,7 @@ TEST(OffscreenRenderer, MovingBodyIsInView) {
 
   // at x = 0 the body is centred horizontally on this camera
   const auto [cx, cy] = test::differenceCentroid(with_body, without_body);
-  EXPECT_NEAR(cx, 0.5 * kWidth, 0.05 * kWidth);
+  EXPECT_NEAR(cx, 0.5 * kWidth, test::kCentroidWidthShare * kWidth);
   EXPECT_GT(cy, 0.0);
   EXPECT_LT(cy, 0.5 * kHeight);  // box centre 0.5 m up, above the optical axis at the path
 }
@@ -136,8 +137,8 @@ TEST(OffscreenRenderer, TrackingCameraFollowsTheBody) {
     renderer.option().geomgroup[kSliderGroup] = 0;
     const Image without_body = renderer.render(sim->m, sim->d);
     const auto [cx, cy] = test::differenceCentroid(with_body, without_body);
-    EXPECT_NEAR(cx, 0.5 * kWidth, 0.05 * kWidth) << "t = " << t;
-    EXPECT_NEAR(cy, 0.5 * kHeight, 0.1 * kHeight) << "t = " << t;
+    EXPECT_NEAR(cx, 0.5 * kWidth, test::kCentroidWidthShare * kWidth) << "t = " << t;
+    EXPECT_NEAR(cy, 0.5 * kHeight, test::kCentroidHeightShare * kHeight) << "t = " << t;
   }
 }
 
@@ -151,8 +152,8 @@ TEST(OffscreenRenderer, FreeCameraLooksWhereAsked) {
   renderer.option().geomgroup[kSliderGroup] = 0;
   const Image without_body = renderer.render(sim->m, sim->d);
   const auto [cx, cy] = test::differenceCentroid(with_body, without_body);
-  EXPECT_NEAR(cx, 0.5 * kWidth, 0.05 * kWidth);
-  EXPECT_NEAR(cy, 0.5 * kHeight, 0.1 * kHeight);
+  EXPECT_NEAR(cx, 0.5 * kWidth, test::kCentroidWidthShare * kWidth);
+  EXPECT_NEAR(cy, 0.5 * kHeight, test::kCentroidHeightShare * kHeight);
 }
 
 // two views side by side: each column is the picture its camera gives alone at that size
@@ -236,7 +237,7 @@ TEST(OffscreenRenderer, RotorThrustArrowsAreDrawnWhenAsked) {
   test::stepSliderTo(*sim, 1.0);
   sim->d->ctrl[0] = 10.0;  // N
   mj_forward(sim->m, sim->d);
-  ASSERT_NEAR(sim->d->actuator_force[0], 10.0, 1e-9);
+  ASSERT_NEAR(sim->d->actuator_force[0], 10.0, test::kActuatorForceTol_N);
 
   RenderSettings s = fastSettings();
   OffscreenRenderer plain(sim->m, s);
@@ -293,7 +294,8 @@ TEST(OffscreenRenderer, SizeIsNotLimitedByTheModelsOffscreenSize) {
   const std::uint8_t* bottom_right = image.pixel(1279, 719);
   const std::uint8_t* bottom_right_small = small.pixel(kWidth - 1, kHeight - 1);
   for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(bottom_right[c], bottom_right_small[c], 40) << "channel " << c;
+    EXPECT_NEAR(bottom_right[c], bottom_right_small[c], test::kCornerColourTol_levels)
+        << "channel " << c;
   }
 }
 

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/render/error.hpp"
 #include "aerobull/render/frame_clock.hpp"
 #include "aerobull/render/offscreen_renderer.hpp"
@@ -99,7 +100,7 @@ TEST(Video, ShortSceneRendersToPlayableMp4) {
   EXPECT_EQ(info.at("width"), std::to_string(kWidth));
   EXPECT_EQ(info.at("height"), std::to_string(kHeight));
   const long frames = std::stol(info.at("nb_read_frames"));
-  EXPECT_NEAR(static_cast<double>(frames), kDuration_s * kFps, 1.0);
+  EXPECT_NEAR(static_cast<double>(frames), kDuration_s * kFps, test::kVideoFrameCountTol);
   // only the video: the temporary file was renamed, nothing else left behind
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"slider.mp4"});
 }

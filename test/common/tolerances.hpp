@@ -121,8 +121,8 @@ inline constexpr double kPickedValueTol = 1e-12;
 /// half a unit of the fourth is 5e-5; 1e-4.
 inline constexpr double kGoldenDecimalsTol = 1e-4;
 /// Force mean and std of a sampled 2 Hz sine over whole periods [N]: exact but for round-off;
-/// 0.01 N is a fifth of the shipped force noise (0.05 N std), the finest difference a phase's
-/// force figure is read at.
+/// 0.01 N is a fifth of the ideal plant's force noise (0.05 N std, kForceNoiseStdIdealPlantN),
+/// the finest difference a phase's force figure is read at.
 inline constexpr double kPhaseForceFigureTol_N = 0.01;
 /// Frequency of a sine growing at sigma = 0.3 /s: the growth widens its spectral peak by
 /// sigma / 2 pi = 0.048 Hz (the half-width of an exponentially varying sine's line); 0.05 Hz.

@@ -65,6 +65,12 @@ inline constexpr double kToyHoverHeightTol_m = 1e-3;
 /// round-off (~1e-15 rad) two seconds compare equal to that, and 1e-9 rad (6e-8 deg) is far
 /// below the growth of any limit cycle.
 inline constexpr double kEnvelopeGrowthSlack_rad = 1e-9;
+/// Rise of the attitude loop's Lyapunov function from one step to the next, relative to its
+/// initial value V0: in continuous time dV/dt = -w^T K_w w <= 0; the 4 ms zero-order hold lets
+/// V rise by at most |w| |dtau| dt per step, with dtau ~ K_R |w| dt, a relative (K_R / I) dt^2
+/// ~ 1e-3 of the energy scale. The rises measured are far below that, so 1e-6 is kept: a
+/// damping of the wrong sign makes V grow at once, by far more.
+inline constexpr double kLyapunovRiseRelTol = 1e-6;
 
 // ---- scenario analysis (test/scenarios/analysis) -----------------------------------------
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();

@@ -86,10 +86,9 @@ TEST_P(SingleAxisLyapunov, EnergyNeverGrowsAndErrorVanishes) {
   const Eigen::Matrix3d R0 =
       Eigen::AngleAxisd(c.angle_deg * kDeg, Eigen::Vector3d::Unit(c.axis)).toRotationMatrix();
   const Trace t = fly(gains, R0, 15.0);
-  // Continuous time: dV/dt = -w^T K_w w <= 0. The 4 ms zero-order hold lets V rise by at most
-  // |w| |dtau| dt per step, with dtau ~ K_R |w| dt: a relative slack of (K_R/I) dt^2 ~ 1e-3
-  // of the energy scale would cover it; measured rises are far below, so 1e-6 of V0 is used.
-  const double slack = 1e-6 * t.lyapunov.front();
+  // Continuous time: dV/dt = -w^T K_w w <= 0; the zero-order hold's rise is bounded in
+  // test::kLyapunovRiseRelTol
+  const double slack = test::kLyapunovRiseRelTol * t.lyapunov.front();
   for (size_t k = 1; k < t.lyapunov.size(); ++k) {
     ASSERT_LE(t.lyapunov[k], t.lyapunov[k - 1] + slack) << "step " << k;
   }

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
@@ -46,8 +47,7 @@ constexpr double kHostStall_s = test::kWallClockSlack_s;
 /// which disarms it by design. The in-process SITL never sees this (plant and loop stall
 /// together). Each failed attempt is printed with the stall; the case fails when all do.
 constexpr int kAttempts = 3;
-/// Float32 on the wire: relative 6e-8 on values up to ~10 (positions, speeds), with margin.
-constexpr double kFloat32Tol = 1e-5;
+using hw::dds::test::kFloat32StateTol;
 
 int privateDomainId() { return 1 + static_cast<int>(static_cast<unsigned>(::getpid()) % 232u); }
 
@@ -174,12 +174,12 @@ TEST(SitlDds, OdometryFromStateIsTheInverseOfTheCompanionsConversion) {
   state.w_B = {0.4, -0.5, 0.6};
   controller::State back;
   ASSERT_TRUE(hw::stateFromPx4Odometry(px4OdometryFromState(state, 42), back));
-  EXPECT_TRUE(back.p_WB_W.isApprox(state.p_WB_W, kFloat32Tol));
-  EXPECT_TRUE(back.v_WB_W.isApprox(state.v_WB_W, kFloat32Tol));
-  EXPECT_TRUE(back.w_B.isApprox(state.w_B, kFloat32Tol));
-  EXPECT_LT((back.R_WB - state.R_WB).norm(), kFloat32Tol);
+  EXPECT_TRUE(back.p_WB_W.isApprox(state.p_WB_W, kFloat32StateTol));
+  EXPECT_TRUE(back.v_WB_W.isApprox(state.v_WB_W, kFloat32StateTol));
+  EXPECT_TRUE(back.w_B.isApprox(state.w_B, kFloat32StateTol));
+  EXPECT_LT((back.R_WB - state.R_WB).norm(), kFloat32StateTol);
   // NED: z down
-  EXPECT_NEAR(px4OdometryFromState(state, 42).position[2], -1.5, kFloat32Tol);
+  EXPECT_NEAR(px4OdometryFromState(state, 42).position[2], -1.5, kFloat32StateTol);
 }
 
 /// Whether an attempt's flight was ended by the guard (lost odometry), printing the stand-in's

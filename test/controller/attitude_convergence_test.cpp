@@ -7,6 +7,7 @@
 #include "aerobull/controller/attitude_controller.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/controller/vehicle_model.hpp"
+#include "tolerances.hpp"
 
 namespace aerobull::controller {
 namespace {
@@ -85,10 +86,9 @@ TEST_P(SingleAxisLyapunov, EnergyNeverGrowsAndErrorVanishes) {
   const Eigen::Matrix3d R0 =
       Eigen::AngleAxisd(c.angle_deg * kDeg, Eigen::Vector3d::Unit(c.axis)).toRotationMatrix();
   const Trace t = fly(gains, R0, 15.0);
-  // Continuous time: dV/dt = -w^T K_w w <= 0. The 4 ms zero-order hold lets V rise by at most
-  // |w| |dtau| dt per step, with dtau ~ K_R |w| dt: a relative slack of (K_R/I) dt^2 ~ 1e-3
-  // of the energy scale would cover it; measured rises are far below, so 1e-6 of V0 is used.
-  const double slack = 1e-6 * t.lyapunov.front();
+  // Continuous time: dV/dt = -w^T K_w w <= 0; the zero-order hold's rise is bounded in
+  // test::kLyapunovRiseRelTol
+  const double slack = test::kLyapunovRiseRelTol * t.lyapunov.front();
   for (size_t k = 1; k < t.lyapunov.size(); ++k) {
     ASSERT_LE(t.lyapunov[k], t.lyapunov[k - 1] + slack) << "step " << k;
   }
@@ -113,7 +113,7 @@ TEST_P(PaperGainsConvergence, GenericAxisWithIntegralConverges) {
   for (size_t k = 0; k + per_second <= t.angle_rad.size(); k += per_second) {
     double worst = 0.0;
     for (size_t j = k; j < k + per_second; ++j) worst = std::max(worst, t.angle_rad[j]);
-    EXPECT_LE(worst, previous + 1e-9) << "second " << k / per_second;
+    EXPECT_LE(worst, previous + test::kEnvelopeGrowthSlack_rad) << "second " << k / per_second;
     previous = worst;
   }
   EXPECT_LT(t.angle_rad.back() / kDeg, kFinalErrorBound_deg);

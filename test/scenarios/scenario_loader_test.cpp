@@ -72,6 +72,19 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
   EXPECT_TRUE(c1.plant.rotor_hover_speed_ratio.has_value());
 }
 
+TEST(ScenarioLoader, TheSoakBenchmarksScenarioLoadsWithItsHour) {
+  // scripts/bench soak reads its minutes 5 and 60 from 222 s on: the phases before the hour
+  const Scenario s =
+      loadScenario(std::string(AEROBULL_SOURCE_DIR) + "/test/bench/data/soak_push.yaml", kModels);
+  ASSERT_EQ(s.phases.size(), 5u);
+  double before_s = 0.0;
+  for (std::size_t k = 0; k + 1 < s.phases.size(); ++k) before_s += s.phases[k].duration_s;
+  EXPECT_EQ(before_s, 222.0);
+  EXPECT_EQ(s.phases.back().duration_s, 3600.0);
+  EXPECT_EQ(s.phases.back().delta_p_m, std::optional<double>(1.2));
+  EXPECT_EQ(s.phases.back().plate_m, 0.18);  // kept from plate_forward
+}
+
 // A models folder of its own: plant.yaml with the given text, the shipped scene beside it.
 class ShippedPlantFile : public ::testing::Test {
  protected:

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/scenarios/closed_loop.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/runner.hpp"
@@ -123,7 +124,7 @@ TEST_F(Sweep, APointIsItsScenarioRunAlone) {
   EXPECT_EQ(m.omega_ratio_max_back, alone.record.phases[2].omega_ratio_max_back);
   // and the parameter acted: the impedance law's K_x delta_p = 22 x 0.8 N, within 3 %
   // (series EE spring and contact-point motion, as in runner_test)
-  EXPECT_NEAR(m.force_mean_N, 22.0 * 0.8, 0.03 * 22.0 * 0.8);
+  EXPECT_NEAR(m.force_mean_N, 22.0 * 0.8, test::kImpedanceForceRelTol * 22.0 * 0.8);
 }
 
 TEST_F(Sweep, EachPointCarriesItsOscillationFigures) {

@@ -29,6 +29,13 @@ if(AEROBULL_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+# Most of the build time is template code (Eigen, nlohmann::json, CLI11, GoogleTest, Fast DDS)
+# generated again in every file: every target compiles as unity batches of up to 8 files
+# (scripts/test and scripts/demo on 2 cores). Names in an anonymous namespace must therefore be
+# unique within a target; fastddsgen's generated code is built file by file (cmake/Dds.cmake).
+set(CMAKE_UNITY_BUILD ON)
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 add_subdirectory(controller)
 
 if(NOT AEROBULL_CONTROLLER_ONLY)

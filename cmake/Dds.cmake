@@ -44,6 +44,8 @@ add_custom_command(
 # generated code: no project warning flags (it is not ours to fix)
 add_library(aerobull_px4_msgs_fastdds STATIC ${_gen_sources})
 add_library(aerobull::px4_msgs_fastdds ALIAS aerobull_px4_msgs_fastdds)
+# generated code, file by file: its files may share names in their anonymous namespaces
+set_target_properties(aerobull_px4_msgs_fastdds PROPERTIES UNITY_BUILD OFF)
 set_target_properties(aerobull_px4_msgs_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(aerobull_px4_msgs_fastdds PRIVATE -w)
 target_include_directories(aerobull_px4_msgs_fastdds SYSTEM PUBLIC

@@ -28,6 +28,10 @@ add_library(aerobull_hw_io
   src/realtime.cpp
 )
 add_library(aerobull::hw_io ALIAS aerobull_hw_io)
+# the XL430 files name their control table (addr) and datasheet defaults as the AX-12A files
+# do, each in its own anonymous namespace: they compile on their own, not in a unity batch
+set_source_files_properties(src/xl430_emulator.cpp src/xl430_driver.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(aerobull_hw_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # util: openpty (part of libc since glibc 2.34, still a separate library before)

@@ -10,12 +10,6 @@ if(NOT TARGET aerobull_process)
   add_subdirectory(${PROJECT_SOURCE_DIR}/render/process ${PROJECT_BINARY_DIR}/render/process)
 endif()
 
-# Most of the build time here is template code generation (nlohmann::json, Eigen, CLI11) that
-# every file repeats: the libraries and the app compile as unity batches of up to 8 files
-# (scripts/test, 2 cores). Names in anonymous namespaces must therefore be unique per target.
-set(CMAKE_UNITY_BUILD ON)
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
-
 add_library(aerobull_scenario_core
   src/multi_message_error.cpp
   src/scenario_loader.cpp

@@ -9,6 +9,7 @@
 
 #include "aerobull/render/error.hpp"
 #include "aerobull/render/osmesa_context.hpp"
+#include "size_text.hpp"
 
 namespace aerobull::render {
 
@@ -36,10 +37,6 @@ int chooseFontScale(const RenderSettings& s) {
                       " is not one of 50, 100, ..., 300 (or 0 for automatic)");
   }
   return s.font_scale;
-}
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "x" + std::to_string(height);
 }
 
 // Fills the pixels mjr_render left at the far plane (depth 1, nothing drawn) with a vertical

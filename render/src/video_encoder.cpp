@@ -20,6 +20,7 @@
 
 #include "aerobull/process/child_process.hpp"
 #include "aerobull/render/error.hpp"
+#include "size_text.hpp"
 
 namespace aerobull::render {
 
@@ -45,10 +46,6 @@ constexpr std::size_t kMaxQuotedChars = 400;
 std::atomic<unsigned> g_encoder_serial{0};
 
 std::string errnoText(int error) { return std::strerror(error); }
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "x" + std::to_string(height);
-}
 
 std::string fpsText(double fps) {
   char text[32];

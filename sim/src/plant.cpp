@@ -53,7 +53,7 @@ double servoFeedForward_s(const mjModel* m, int actuator, const char* name) {
   return -bias[2] / kp;
 }
 
-void requireFinite(double value, const char* what) {
+void rejectInfinite(double value, const char* what) {
   if (std::isinf(value))
     throw std::invalid_argument(std::string("Plant::step: ") + what + " is inf");
 }
@@ -250,13 +250,13 @@ void Plant::applyControls() {
 
 void Plant::step(const controller::ActuatorCommand& command) {
   // resolve "no command": servos hold their goal, a rotor without a setpoint is disarmed
-  requireFinite(command.tilt_rad, "tilt command");
-  requireFinite(command.plate_position_m, "plate command");
+  rejectInfinite(command.tilt_rad, "tilt command");
+  rejectInfinite(command.plate_position_m, "plate command");
   if (!std::isnan(command.tilt_rad)) held_.tilt_rad = command.tilt_rad;
   if (!std::isnan(command.plate_position_m)) held_.plate_position_m = command.plate_position_m;
   for (int i = 0; i < kNumRotors; ++i) {
     const double w = command.rotor_speed_rad_s[static_cast<std::size_t>(i)];
-    requireFinite(w, "rotor speed command");
+    rejectInfinite(w, "rotor speed command");
     held_.rotor_speed_rad_s[static_cast<std::size_t>(i)] = std::isnan(w) ? 0.0 : w;
   }
 

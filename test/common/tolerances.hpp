@@ -224,6 +224,9 @@ inline constexpr double kPlateGoalTol_m = 1e-9;
 /// The plate joint following its moving goal: the stiff screw drive, with the goal's rate fed
 /// forward, tracks to a few micrometres; 10 um is 1 % of the 1 s travel.
 inline constexpr double kPlateTrackingTol_m = 1e-5;
+/// Open-loop hover at the exact hover speed: thrust m g, no torque. After 1 s only round-off of
+/// the force balance (~1e-15 m/s^2) integrates; 1 um (and 1 urad/s) is ~9 orders above it.
+inline constexpr double kHoverDrift_m = 1e-6;
 
 }  // namespace aerobull::sim::test
 
@@ -279,6 +282,9 @@ inline constexpr double kRunLengthSlack_s = 0.25;
 /// the slack covers the time between the goal write landing and the test reading the
 /// position (thread wake-ups on a loaded machine, tens of ms at worst).
 inline constexpr double kSpeedRelTol = 0.15;
+/// How long a servo test waits for a servo to arrive beyond its travel time [s]: generous,
+/// since arriving at all is what is checked (the travel time itself is kSpeedRelTol's test).
+inline constexpr double kArrivalSlack_s = 1.0;
 
 }  // namespace aerobull::hw::test
 
@@ -385,6 +391,18 @@ inline constexpr double kStepSizeAgreementRelTol = 0.01;
 /// (sim::velocityNoiseStd_m_s): the std of a sample std is ~1 / sqrt(2 n) = 0.5 % for independent
 /// samples, about twice that for the low-pass's correlated ones; 5 % is > 4 of those.
 inline constexpr double kNoiseStdRelTol = 0.05;
+
+/// The least-squares gradient H^T r of a saturated allocation relative to |H^T w|: zero up to
+/// the pseudo-inverse's round-off, which kPinvRelTol bounds at 1e-9; 1e-8.
+inline constexpr double kGradRelTol = 1e-8;
+
+/// Metrics of built test signals (metrics_test): the refined FFT peak of a 6 s window finds a
+/// sine's frequency within 0.02 Hz; a log fit of ~24 peaks its growth within 0.03 /s; noise
+/// adds at most 4 std (the expected extreme of 1500 Gaussian samples is ~3.2 std) to a half
+/// peak-to-peak.
+inline constexpr double kFreqTol_Hz = 0.02;
+inline constexpr double kGrowthTol_per_s = 0.03;
+inline constexpr double kNoisePeakExcessSigmas = 4.0;
 
 }  // namespace aerobull::test
 

@@ -114,21 +114,20 @@ void expectKkt(const AllocationMatrix& H, const Wrench& w, const AllocationResul
                const Bounds& b, int sample) {
   const Eigen::Matrix<double, 8, 1> grad = H.transpose() * a.wrench_residual;
   const double scale = (H.transpose() * w).cwiseAbs().maxCoeff() + 1e-30;
-  constexpr double kGradRelTol = 1e-8;  // pinv round-off relative to |H^T w|
   for (int i = 0; i < 8; ++i) {
     const double l = a.lambda_rad2_s2[i];
     EXPECT_GE(l, b.lo);
     EXPECT_LE(l, b.hi);
     switch (a.saturation[i]) {
       case RotorSaturation::kNone:
-        EXPECT_LT(std::abs(grad[i]) / scale, kGradRelTol)
+        EXPECT_LT(std::abs(grad[i]) / scale, test::kGradRelTol)
             << "free rotor " << i + 1 << " s" << sample;
         break;
       case RotorSaturation::kLow:
-        EXPECT_GT(grad[i] / scale, -kGradRelTol) << "low rotor " << i + 1 << " s" << sample;
+        EXPECT_GT(grad[i] / scale, -test::kGradRelTol) << "low rotor " << i + 1 << " s" << sample;
         break;
       case RotorSaturation::kHigh:
-        EXPECT_LT(grad[i] / scale, kGradRelTol) << "high rotor " << i + 1 << " s" << sample;
+        EXPECT_LT(grad[i] / scale, test::kGradRelTol) << "high rotor " << i + 1 << " s" << sample;
         break;
     }
   }

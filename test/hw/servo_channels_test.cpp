@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/hw/ax12a_emulator.hpp"
 #include "aerobull/hw/hardware_params.hpp"
@@ -25,8 +26,7 @@ constexpr double kTiltStep_rad = 0.2;
 constexpr double kPlateStep_m = 0.002;
 /// Homing offset of the plate test [ticks]: any value, to show the map applies it.
 constexpr std::int32_t kHomingOffset_ticks = 10000;
-/// How long a test waits for a servo to arrive, beyond its travel time [s].
-constexpr double kArrivalSlack_s = 1.0;
+using test::kArrivalSlack_s;
 
 SerialParams portOf(const ServoEmulator& emulator) {
   SerialParams params;

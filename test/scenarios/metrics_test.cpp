@@ -64,12 +64,12 @@ TEST(Metrics, OscillationLostContactAndFailuresAreUnstable) {
 // --- the figures over both windows and the four-valued verdict -----------------------------
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDt = 0.004;                          // 250 Hz, as the runner
-constexpr double kSettle = 4.0;                        // pushScenario()'s settle_s
-constexpr double kNoiseStd = 0.05;                     // kForceNoiseStdIdealPlantN
-constexpr double kFreqTolHz = 0.02;                    // 6 s window, refined FFT peak
-constexpr double kNoisePeakExcessMax = 4 * kNoiseStd;  // noise's part of a half p-p, N = 1500
-constexpr double kGrowthTolPerS = 0.03;                // log-fit of ~24 peaks
+constexpr double kDt = 0.004;       // 250 Hz, as the runner
+constexpr double kSettle = 4.0;     // pushScenario()'s settle_s
+constexpr double kNoiseStd = 0.05;  // kForceNoiseStdIdealPlantN
+constexpr double kFreqTolHz = test::kFreqTol_Hz;
+constexpr double kNoisePeakExcessMax = test::kNoisePeakExcessSigmas * kNoiseStd;
+constexpr double kGrowthTolPerS = test::kGrowthTol_per_s;
 
 // 10 s of phase 0 with force(t), deterministic Gaussian noise of kNoiseStd when `noisy`
 std::vector<Sample> phaseSamples(const std::function<double(double)>& force, bool noisy) {

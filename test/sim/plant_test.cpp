@@ -10,6 +10,7 @@
 #include <new>
 #include <sstream>
 
+#include "../common/tolerances.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/sim/model_names.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
@@ -45,10 +46,8 @@ using controller::ActuatorCommand;
 using controller::kNumRotors;
 
 // The control period is a sum of four 1 ms steps: exact to round-off.
-constexpr double kTimeTolerance_s = 1e-12;
-// Open-loop hover at the exact hover speed: thrust m g, no torque. After 1 s only round-off
-// of the force balance (~1e-15 m/s^2) integrates; 1 um is ~9 orders above it.
-constexpr double kHoverDrift_m = 1e-6;
+constexpr double kTimeTolerance_s = aerobull::test::kClosedFormTol;
+using test::kHoverDrift_m;
 
 ActuatorCommand hoverCommand(const Plant& plant) {
   ActuatorCommand c;

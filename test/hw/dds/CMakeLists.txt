@@ -33,8 +33,12 @@ if(CycloneDDS_FOUND AND AEROBULL_CYCLONE_IDLC)
   target_link_libraries(hw_dds_cyclone_peer PRIVATE CycloneDDS::ddsc)
   target_compile_options(hw_dds_cyclone_peer PRIVATE -Wall -Wextra)
 
+  # the peer starts through the project's process library (render/process, no render deps)
+  if(NOT TARGET aerobull_process)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/render/process ${PROJECT_BINARY_DIR}/render/process)
+  endif()
   aerobull_add_test(NAME hw_dds_cyclone_interop_test SOURCES dds_cyclone_interop_test.cpp
-                    LIBS aerobull::hw_dds LABELS fast TIMEOUT 120
+                    LIBS aerobull::hw_dds aerobull::process LABELS fast TIMEOUT 120
                     ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
   add_dependencies(hw_dds_cyclone_interop_test hw_dds_cyclone_peer)
   target_compile_definitions(hw_dds_cyclone_interop_test PRIVATE

@@ -4,9 +4,7 @@
 // carrying the sample's fields; the Fast DDS side checks every field of the answers. Both
 // directions, two processes, loopback, a test-private domain.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
+#include <unistd.h>
 
 #include <map>
 #include <mutex>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "aerobull/hw/dds/dds_participant.hpp"
+#include "aerobull/process/child_process.hpp"
 #include "dds_test_support.hpp"
 #include "px4_msgs/msg/ActuatorMotorsPubSubTypes.h"
 #include "px4_msgs/msg/VehicleOdometryPubSubTypes.h"
@@ -33,38 +32,24 @@ constexpr double kPeerTimeout_s = 40.0;
 /// Period of re-publishing motors until the answers are in [s].
 constexpr double kPublishPeriod_s = 0.02;
 
+/// The Cyclone DDS program, started through the project's process library (which throws a
+/// ProcessError naming it when it cannot start); its output goes to the test's.
 class CyclonePeer {
  public:
-  explicit CyclonePeer(int domain_id) {
-    const std::string domain = std::to_string(domain_id);
-    const std::string echoes = std::to_string(kEchoes);
-    const std::string timeout = std::to_string(kPeerTimeout_s);
-    std::vector<char*> argv = {const_cast<char*>(AEROBULL_CYCLONE_PEER),
-                               const_cast<char*>(domain.c_str()), const_cast<char*>(echoes.c_str()),
-                               const_cast<char*>(timeout.c_str()), nullptr};
-    if (::posix_spawn(&pid_, AEROBULL_CYCLONE_PEER, nullptr, nullptr, argv.data(), environ) != 0) {
-      pid_ = -1;
-    }
-  }
-  ~CyclonePeer() {
-    if (pid_ > 0 && !reaped_) {
-      ::kill(pid_, SIGTERM);
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-  /// Waits for the exit; returns the exit code (-1 when killed by a signal).
-  int wait() {
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    reaped_ = true;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  explicit CyclonePeer(int domain_id)
+      : process_({AEROBULL_CYCLONE_PEER, std::to_string(domain_id), std::to_string(kEchoes),
+                  std::to_string(kPeerTimeout_s)},
+                 toTestOutput()) {}
+  /// Waits for the exit; returns the exit code (128 + signal when a signal ended it).
+  int wait() { return process_.wait(); }
 
  private:
-  pid_t pid_ = -1;
-  bool reaped_ = false;
+  static process::Redirects toTestOutput() {
+    process::Redirects redirects;
+    redirects.output_fd = STDOUT_FILENO;
+    return redirects;
+  }
+  process::ChildProcess process_;
 };
 
 msg::ActuatorMotors_ motorsNumber(int k) {
@@ -91,7 +76,6 @@ TEST(DdsCycloneInterop, MotorsToCycloneOdometryBack) {
                                                     });
 
   CyclonePeer peer(domain);
-  ASSERT_TRUE(peer.started());
   ASSERT_TRUE(waitFor([&] { return writer.matchedReaders() > 0 && reader.matchedWriters() > 0; },
                       test::kDiscoveryTimeout_s))
       << "Cyclone DDS did not match (type names, QoS or discovery)";

@@ -19,7 +19,7 @@ endif()
 # --dds` as a child process; about 10 s of wall-clock flight per case
 if(TARGET aerobull_sitl_dds)
   aerobull_add_test(NAME sitl_dds_test SOURCES sitl_dds_test.cpp
-                    LIBS aerobull::sitl_dds LABELS fast TIMEOUT 120
+                    LIBS aerobull::sitl_dds aerobull::process LABELS fast TIMEOUT 120
                     ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
   add_dependencies(sitl_dds_test aerobull)
   target_compile_definitions(sitl_dds_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -3,6 +3,7 @@
 // This test, which links both, keeps them equal: the plant flies the servos SITL emulates.
 #include <gtest/gtest.h>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/controller/angles.hpp"
 #include "aerobull/hw/ax12a.hpp"
 #include "aerobull/hw/plate_servo_map.hpp"
@@ -16,7 +17,7 @@ namespace {
 using controller::kPi;
 constexpr double kSecondsPerMinute = 60.0;
 // both sides compute the same product of the same constants: only round-off may differ
-constexpr double kRelTol = 1e-12;
+constexpr double kRelTol = aerobull::test::kClosedFormTol;
 
 TEST(ServoSpeeds, PlateServoModelMovesAtTheXl430TopSpeedOnTheLeadScrew) {
   const hw::PlateServoMapParams map;

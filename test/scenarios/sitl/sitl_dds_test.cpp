@@ -20,6 +20,7 @@
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
+#include "aerobull/process/child_process.hpp"
 #include "aerobull/scenarios/sitl/px4_standin.hpp"
 #include "sitl_test_support.hpp"
 
@@ -51,48 +52,19 @@ using hw::dds::test::kFloat32StateTol;
 
 int privateDomainId() { return 1 + static_cast<int>(static_cast<unsigned>(::getpid()) % 232u); }
 
-/// A child process whose stdout and stderr go to a file.
+/// A child process whose stdout and stderr go to a file (through the project's process
+/// library, which spawns it without inheriting this process's DDS threads' descriptors).
 class Child {
  public:
   Child(const std::vector<std::string>& argv, const std::string& output_path)
-      : output_path_(output_path) {
-    // everything the child needs is built before fork (this process has DDS threads running)
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const int fd = ::open(output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, STDOUT_FILENO);
-        ::dup2(fd, STDERR_FILENO);
-      }
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !status_) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
+      : output_path_(output_path), process_(argv, redirectsTo(output_path)) {}
   /// The exit status once it ended within timeout_s, else nothing (it keeps running).
   std::optional<int> wait(double timeout_s) {
-    const double end_s = hw::monotonicNow_s() + timeout_s;
-    while (!status_) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        break;
-      }
-      if (hw::monotonicNow_s() > end_s) break;
-      hw::sleepFor(0.01);
-    }
-    return status_;
+    if (!process_.waitFor(std::chrono::milliseconds(std::lround(timeout_s * 1e3)))) return {};
+    return process_.exitCode();
   }
-  void kill() { ::kill(pid_, SIGKILL); }
-  void terminate() { ::kill(pid_, SIGTERM); }
+  void kill() { process_.kill(); }
+  void terminate() { ::kill(process_.pid(), SIGTERM); }
   std::string output() const {
     std::ifstream in(output_path_);
     std::stringstream text;
@@ -101,9 +73,13 @@ class Child {
   }
 
  private:
+  static process::Redirects redirectsTo(const std::string& path) {
+    process::Redirects redirects;
+    redirects.output_path = path;
+    return redirects;
+  }
   std::string output_path_;
-  pid_t pid_ = -1;
-  std::optional<int> status_;
+  process::ChildProcess process_;
 };
 
 /// The stand-in on its own thread for at most max_s.

@@ -392,6 +392,16 @@ inline constexpr double kStepSizeAgreementRelTol = 0.01;
 /// samples, about twice that for the low-pass's correlated ones; 5 % is > 4 of those.
 inline constexpr double kNoiseStdRelTol = 0.05;
 
+/// Closed-loop hover budgets, shared by the pure simulation (test/sim/closed_loop_test.cpp,
+/// plate_shift_test.cpp) and the SITL hovers (test/scenarios/sitl/), which must keep them: what
+/// SITL adds is small against them (float32 rotor commands, the tilt quantised to one AX-12A
+/// tick, 0.29 deg, with alpha* = 0 exactly tick 512 in hover; the plate to 0.24 um; a servo
+/// read-back one cycle old; tens of microseconds of loop jitter). Hover 10 s with motor lag on:
+/// within 1 cm and 0.5 deg; while the plate moves: within 2 deg.
+inline constexpr double kHoverPositionBudget_m = 0.01;
+inline constexpr double kHoverAttitudeBudget_deg = 0.5;
+inline constexpr double kPlateShiftAttitudeBudget_deg = 2.0;
+
 /// The least-squares gradient H^T r of a saturated allocation relative to |H^T w|: zero up to
 /// the pseudo-inverse's round-off, which kPinvRelTol bounds at 1e-9; 1e-8.
 inline constexpr double kGradRelTol = 1e-8;

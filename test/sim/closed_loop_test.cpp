@@ -26,8 +26,8 @@ using controller::kRadToDeg;
 // ---- budgets ----------------------------------------------------------------------------
 /// Hover: 10 s within 1 cm and 0.5 deg with motor lag on.
 constexpr double kHoverDuration_s = 10.0;
-constexpr double kHoverPositionBudget_m = 0.01;
-constexpr double kHoverAttitudeBudget_deg = 0.5;
+using aerobull::test::kHoverAttitudeBudget_deg;
+using aerobull::test::kHoverPositionBudget_m;
 /// Position step: 1 m in x, flown 10 s; the reduced-order x loop (m = 3.12 kg, K = 22 N/m,
 /// D = 10 N s/m, zeta = 0.60) gives the overshoot budget. Settled = within 1 cm at the end:
 /// the envelope exp(-zeta w_n t) of the ideal loop is 1e-7 m by t = 10 s, so what remains is

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../common/tolerances.hpp"
 #include "closed_loop_support.hpp"
 
 #include "aerobull/controller/angles.hpp"
@@ -18,7 +19,7 @@ using test::rotationAngle_rad;
 
 using controller::kRadToDeg;
 /// Attitude within 2 deg while the plate moves.
-constexpr double kAttitudeBudget_deg = 2.0;
+constexpr double kAttitudeBudget_deg = aerobull::test::kPlateShiftAttitudeBudget_deg;
 /// The plate must arrive: the screw drive tracks its goal to micrometres (plant test).
 constexpr double kPlateArrival_m = 1e-4;
 /// Time after the plate's travel at the XL430 rate to let the loops settle [s].

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "../../common/tolerances.hpp"
 #include "aerobull/hw/xl430.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 #include "aerobull/scenarios/sitl/sitl_rig.hpp"
@@ -26,13 +27,10 @@ inline Scenario hoverScenario() {
 /// The plate target of the SITL hover test [m].
 inline constexpr double kPlateTarget_m = 0.1;
 
-/// Hover budgets: the pure simulation's (test/sim/closed_loop_test.cpp: 1 cm, and 2 deg
-/// while the plate moves, plate_shift_test). What SITL adds is small against them: the rotor
-/// commands pass float32 (7 digits of Omega^2), the tilt is quantised to one AX-12A tick
-/// (0.29 deg, and alpha* = 0 in hover is tick 512 exactly), the plate to 0.24 um, the servo
-/// read-back is one cycle old, and the loop period jitters by tens of microseconds.
-inline constexpr double kHoverPositionBudget_m = 0.01;
-inline constexpr double kHoverAttitudeBudget_deg = 2.0;
+/// Hover budgets: the pure simulation's (common/tolerances.hpp: 1 cm, and 2 deg as while the
+/// plate moves, since the SITL hover commands the plate to kPlateTarget_m).
+using aerobull::test::kHoverPositionBudget_m;
+inline constexpr double kHoverAttitudeBudget_deg = aerobull::test::kPlateShiftAttitudeBudget_deg;
 
 /// Plate speed of the emulated XL430 on the M6 lead screw [m/s]: no-load speed (e-manual,
 /// 12 V) x 1 mm per turn (hw::PlateServoMapParams).
@@ -48,9 +46,9 @@ inline double plateSpeed_m_s(const hw::PlateServoMapParams& map) {
 /// followed the goal instead of the emulator would be ~0.1 m off, far outside this slack.
 inline constexpr double kWallClockSlack_s = 0.15;
 
-/// Mean loop period within 10 % of nominal: as test/hw (common/tolerances.hpp), the share of
-/// skipped deadlines a loaded 2-core machine may cause.
-inline constexpr double kMeanPeriodRelTol = 0.10;
+/// Mean loop period within 10 % of nominal: as test/hw, the share of skipped deadlines a
+/// loaded 2-core machine may cause.
+using aerobull::hw::test::kMeanPeriodRelTol;
 
 /// The plant's joint follows the emulator's shaft through the MJCF's stiff PD within this [m]:
 /// the plate moves ~4 um per cycle, the PD's lag is a fraction of that.

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "aerobull/controller/controller.hpp"
-#include "aerobull/controller/frames.hpp"
 #include "aerobull/scenarios/outputs.hpp"
 #include "aerobull/scenarios/progress.hpp"
 #include "aerobull/scenarios/reference_generator.hpp"
@@ -18,14 +17,6 @@ namespace {
 std::string modelHash(const sim::Plant& plant) {
   const std::vector<unsigned char> bytes = plant.modelBytes();
   return bytesHash(bytes.data(), bytes.size());
-}
-
-sim::InitialState initialStateOf(const Scenario& scenario) {
-  sim::InitialState initial;
-  initial.p_WB_W = scenario.initial.position_W_m;
-  initial.R_WB = controller::rotationFromRollPitchYaw(0.0, 0.0, scenario.initial.yaw_rad);
-  initial.plate_position_m = scenario.initial.plate_m;
-  return initial;
 }
 
 }  // namespace
@@ -44,7 +35,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   controller::Controller ctrl(scenario.controller);
   ReferenceGenerator references(scenario, plant.eeReach_m());
   FailureMonitor monitor(options.failure);
-  const StabilityRule stability = options.stability.value_or(stabilityRuleFor(scenario));
+  const StabilityRule stability =
+      options.stability ? *options.stability : stabilityRuleFor(scenario);
   const double dt = plant.controlPeriod_s();
   ProgressLine progress(options.progress, scenario.name, scenario.duration_s());
   const auto wall_start = std::chrono::steady_clock::now();

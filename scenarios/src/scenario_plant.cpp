@@ -1,8 +1,17 @@
 #include "aerobull/scenarios/scenario_plant.hpp"
 
 #include "aerobull/controller/angles.hpp"
+#include "aerobull/controller/frames.hpp"
 
 namespace aerobull::scenarios {
+
+sim::InitialState initialStateOf(const Scenario& scenario) {
+  sim::InitialState initial;
+  initial.p_WB_W = scenario.initial.position_W_m;
+  initial.R_WB = controller::rotationFromRollPitchYaw(0.0, 0.0, scenario.initial.yaw_rad);
+  initial.plate_position_m = scenario.initial.plate_m;
+  return initial;
+}
 
 sim::PlantConfig plantConfigFor(const Scenario& scenario, std::uint64_t seed) {
   sim::PlantConfig config;

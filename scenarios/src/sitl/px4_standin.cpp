@@ -17,6 +17,7 @@
 #include "aerobull/scenarios/scenario_plant.hpp"
 #include "aerobull/scenarios/sitl/emulated_servo_shafts.hpp"
 #include "aerobull/scenarios/sitl/plant_motor_publisher.hpp"
+#include "aerobull/scenarios/sitl/servo_emulators.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 #include "dds_thread_priority.hpp"
 #include "px4_msgs/msg/ActuatorMotorsPubSubTypes.h"
@@ -101,24 +102,12 @@ struct Px4StandIn::Impl {
             params_in.realtime ? hardware.loop.realtime.fifo_priority - kDdsBelowLoopPriority : 0),
         odometry_writer(participant, dds::kVehicleOdometry, dds::kPx4WriterQos),
         status_writer(participant, dds::kVehicleStatus, dds::kPx4WriterQos) {
-    initial.p_WB_W = scenario.initial.position_W_m;
-    initial.R_WB = controller::rotationFromRollPitchYaw(0.0, 0.0, scenario.initial.yaw_rad);
-    initial.plate_position_m = scenario.initial.plate_m;
+    initial = initialStateOf(scenario);
     plant->reset(initial, scenario.seed);
 
-    hw::Ax12aEmulatorParams tilt;
-    tilt.id = hardware.tilt_servo.id;
-    tilt.initial_position_ticks = hw::tiltToAx12aGoal_ticks(initial.tilt_rad, hardware.tilt_map);
-    tilt_emulator = std::make_unique<hw::Ax12aEmulator>(tilt);
-    hw::Xl430EmulatorParams plate;
-    plate.id = hardware.plate_servo.id;
-    plate.initial_position_ticks =
-        hw::plateToXl430Goal_ticks(initial.plate_position_m, hardware.plate_map);
-    plate_emulator = std::make_unique<hw::Xl430Emulator>(plate);
-    if (params.realtime) {
-      tilt_emulator->setRealtimePriority(hardware.loop.realtime.fifo_priority);
-      plate_emulator->setRealtimePriority(hardware.loop.realtime.fifo_priority);
-    }
+    ServoEmulators servos = makeServoEmulators(initial, hardware, params.realtime);
+    tilt_emulator = std::move(servos.tilt);
+    plate_emulator = std::move(servos.plate);
     shafts = std::make_unique<EmulatedServoShafts>(*tilt_emulator, hardware.tilt_map,
                                                    *plate_emulator, hardware.plate_map);
     applied.tilt_rad = shafts->tilt_rad();

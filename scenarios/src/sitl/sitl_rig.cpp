@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "aerobull/controller/frames.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
+#include "aerobull/scenarios/sitl/servo_emulators.hpp"
 
 namespace aerobull::scenarios::sitl {
 
@@ -58,27 +58,12 @@ SitlRig::SitlRig(const Scenario& scenario, const SitlOptions& options)
   }
 
   // the vehicle at its initial pose, servos where the plant's joints start
-  sim::InitialState initial;
-  initial.p_WB_W = scenario.initial.position_W_m;
-  initial.R_WB = controller::rotationFromRollPitchYaw(0.0, 0.0, scenario.initial.yaw_rad);
-  initial.plate_position_m = scenario.initial.plate_m;
+  const sim::InitialState initial = initialStateOf(scenario);
   plant_->reset(initial, scenario.seed);
 
-  hw::Ax12aEmulatorParams tilt;
-  tilt.id = hardware_.tilt_servo.id;
-  tilt.initial_position_ticks = hw::tiltToAx12aGoal_ticks(initial.tilt_rad, hardware_.tilt_map);
-  tilt_emulator_ = std::make_unique<hw::Ax12aEmulator>(tilt);
-  hw::Xl430EmulatorParams plate;
-  plate.id = hardware_.plate_servo.id;
-  plate.initial_position_ticks =
-      hw::plateToXl430Goal_ticks(initial.plate_position_m, hardware_.plate_map);
-  plate_emulator_ = std::make_unique<hw::Xl430Emulator>(plate);
-  if (options.realtime) {
-    // the servos answer at the loop's priority, as hardware of their own would: whether they
-    // got it shows in the loop's reply misses, not as an error
-    tilt_emulator_->setRealtimePriority(hardware_.loop.realtime.fifo_priority);
-    plate_emulator_->setRealtimePriority(hardware_.loop.realtime.fifo_priority);
-  }
+  ServoEmulators servos = makeServoEmulators(initial, hardware_, options.realtime);
+  tilt_emulator_ = std::move(servos.tilt);
+  plate_emulator_ = std::move(servos.plate);
 
   // the servo path of the vehicle, unchanged: serial port, driver, channel
   tilt_port_ =

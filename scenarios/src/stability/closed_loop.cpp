@@ -2,22 +2,12 @@
 
 #include <cmath>
 
-#include "aerobull/controller/frames.hpp"
 #include "aerobull/scenarios/sample_recorder.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 
 namespace aerobull::scenarios {
 namespace {
-
-// the same initial state as runScenario() (runner.cpp)
-sim::InitialState initialStateOf(const Scenario& scenario) {
-  sim::InitialState initial;
-  initial.p_WB_W = scenario.initial.position_W_m;
-  initial.R_WB = controller::rotationFromRollPitchYaw(0.0, 0.0, scenario.initial.yaw_rad);
-  initial.plate_position_m = scenario.initial.plate_m;
-  return initial;
-}
 
 std::uint64_t seedOf(const Scenario& scenario, const RunOptions& options) {
   return options.seed.value_or(scenario.seed);

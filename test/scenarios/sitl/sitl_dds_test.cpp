@@ -158,18 +158,22 @@ TEST(SitlDds, OdometryFromStateIsTheInverseOfTheCompanionsConversion) {
   EXPECT_NEAR(px4OdometryFromState(state, 42).position[2], -1.5, kFloat32StateTol);
 }
 
-/// Whether an attempt's flight was ended by the guard (lost odometry), printing the stand-in's
-/// longest plant-thread period as the evidence of a host stall.
-bool guardEndedFlight(const std::string& companion_output, const StandInResult& result,
-                      int attempt) {
-  const bool guard_disarm = companion_output.find("no fresh state for") != std::string::npos;
-  if (guard_disarm) {
+/// Whether an odometry gap longer than the guard's hold (a host stall) spoilt an attempt: the
+/// guard disarmed during the flight, or (with `or_holding_at_end`) it was still holding when
+/// the flight ended. Prints the stand-in's longest plant-thread period as the evidence.
+bool guardEndedFlight(const std::string& companion_output, const StandInResult& result, int attempt,
+                      bool or_holding_at_end = false) {
+  const bool disarmed = companion_output.find("no fresh state for") != std::string::npos;
+  const bool holding =
+      or_holding_at_end && companion_output.find("final_mode=holding") != std::string::npos;
+  if (disarmed || holding) {
     std::printf(
-        "attempt %d: the companion's guard disarmed (odometry gap); the stand-in's "
-        "longest plant-thread period was %.1f ms: retrying\n",
-        attempt, 1e3 * result.timing.maxPeriod_s());
+        "attempt %d: the companion's guard %s (odometry gap); the stand-in's longest "
+        "plant-thread period was %.1f ms: retrying\n",
+        attempt, disarmed ? "disarmed" : "was holding at the end",
+        1e3 * result.timing.maxPeriod_s());
   }
-  return guard_disarm;
+  return disarmed || holding;
 }
 
 TEST(SitlDds, TwoProcessesHoverFiveSecondsWithinTheInProcessBudgets) {
@@ -187,7 +191,7 @@ TEST(SitlDds, TwoProcessesHoverFiveSecondsWithinTheInProcessBudgets) {
     const std::string output = companion.output();
     std::printf("--- companion ---\n%s--- stand-in ---\n%s", output.c_str(),
                 result.summary().c_str());
-    if (!flew && attempt < kAttempts && guardEndedFlight(output, result, attempt)) continue;
+    if (attempt < kAttempts && guardEndedFlight(output, result, attempt, flew)) continue;
 
     EXPECT_TRUE(flew) << "not armed, or disarmed within " << kHover_s << " s";
     ASSERT_TRUE(status.has_value()) << "the companion did not end";

@@ -31,6 +31,8 @@ add_library(aerobull_sim
   src/geometry_offsets.cpp
   src/tilt_drive_model.cpp
   src/stick_slip_friction.cpp
+  src/rotor_thrust_losses.cpp
+  src/battery_model.cpp
   src/apply_model_options.cpp
   src/plant.cpp
   src/plant_snapshot.cpp

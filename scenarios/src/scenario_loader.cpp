@@ -213,6 +213,11 @@ PlantBase readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p, bool base
                                    "stick_slip",
                                    "ee_static_friction",
                                    "ee_kinetic_friction",
+                                   "coaxial_lower_thrust_ratio",
+                                   "plate_inflow_loss",
+                                   "plate_width_m",
+                                   "battery_resistance_Ohm",
+                                   "battery_voltage_V",
                                    "base"};
   if (!base_allowed) keys.pop_back();  // "base", the last key
   r.checkKeys(n, "plant", keys);
@@ -261,6 +266,15 @@ PlantBase readPlant(Reader& r, const YAML::Node& n, PlantOverrides& p, bool base
   p.rotor_hover_speed_ratio =
       r.number(n, "plant", "rotor_hover_speed_ratio", bounds::kMinHoverSpeedRatio,
                bounds::kMaxHoverSpeedRatio, false);
+  p.coaxial_lower_thrust_ratio = r.number(n, "plant", "coaxial_lower_thrust_ratio",
+                                          bounds::kMinCoaxialLowerThrustRatio, 1.0, false);
+  p.plate_inflow_loss = r.number(n, "plant", "plate_inflow_loss", 0.0, 1.0, false);
+  p.plate_width_m = r.number(n, "plant", "plate_width_m", bounds::kMinPlateWidth_m,
+                             bounds::kMaxPlateWidth_m, false);
+  p.battery_resistance_Ohm =
+      r.number(n, "plant", "battery_resistance_Ohm", 0.0, bounds::kMaxBatteryResistance_Ohm, false);
+  p.battery_voltage_V = r.number(n, "plant", "battery_voltage_V", bounds::kMinBatteryVoltage_V,
+                                 bounds::kMaxBatteryVoltage_V, false);
   return base;
 }
 
@@ -293,6 +307,11 @@ PlantOverrides merged(PlantOverrides base, const PlantOverrides& own) {
   overrideWith(base.stick_slip, own.stick_slip);
   overrideWith(base.ee_static_friction, own.ee_static_friction);
   overrideWith(base.ee_kinetic_friction, own.ee_kinetic_friction);
+  overrideWith(base.coaxial_lower_thrust_ratio, own.coaxial_lower_thrust_ratio);
+  overrideWith(base.plate_inflow_loss, own.plate_inflow_loss);
+  overrideWith(base.plate_width_m, own.plate_width_m);
+  overrideWith(base.battery_resistance_Ohm, own.battery_resistance_Ohm);
+  overrideWith(base.battery_voltage_V, own.battery_voltage_V);
   return base;
 }
 

@@ -53,6 +53,15 @@ sim::PlantConfig plantConfigFor(const Scenario& scenario, std::uint64_t seed) {
   if (o.stick_slip) config.stick_slip.enabled = *o.stick_slip;
   if (o.ee_static_friction) config.stick_slip.static_coefficient = *o.ee_static_friction;
   if (o.ee_kinetic_friction) config.stick_slip.kinetic_coefficient = *o.ee_kinetic_friction;
+  if (o.coaxial_lower_thrust_ratio) {
+    config.thrust_losses.coaxial_lower_thrust_ratio = *o.coaxial_lower_thrust_ratio;
+  }
+  if (o.plate_inflow_loss) config.thrust_losses.plate_inflow_loss = *o.plate_inflow_loss;
+  if (o.plate_width_m) config.thrust_losses.plate_width_m = *o.plate_width_m;
+  if (o.battery_resistance_Ohm) {
+    config.battery.internal_resistance_Ohm = *o.battery_resistance_Ohm;
+  }
+  if (o.battery_voltage_V) config.battery.open_circuit_voltage_V = *o.battery_voltage_V;
   config.model = o.model;
   config.model.wall = scenario.wall;
   return config;

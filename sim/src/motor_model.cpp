@@ -17,14 +17,23 @@ void MotorModel::configure(const MotorModelParams& params, double omega_min_rad_
   params_ = params;
   omega_min_rad_s_ = omega_min_rad_s;
   omega_max_rad_s_ = omega_max_rad_s;
+  speed_limit_rad_s_ = omega_max_rad_s;
   // exact zero-order-hold discretisation of dOmega/dt = (Omega* - Omega) / tau
   up_factor_ = params.lag_enabled ? -std::expm1(-dt_s / params.tau_up_s) : 1.0;
   down_factor_ = params.lag_enabled ? -std::expm1(-dt_s / params.tau_down_s) : 1.0;
 }
 
+void MotorModel::setSpeedLimitScale(double scale) {
+  if (!(scale > 0.0 && scale <= 1.0)) {
+    throw std::invalid_argument("MotorModel: speed limit scale must be in (0, 1]");
+  }
+  speed_limit_rad_s_ = omega_max_rad_s_ * scale;
+}
+
 double MotorModel::clamp(double omega_rad_s) const {
-  return params_.clamp_enabled ? std::clamp(omega_rad_s, omega_min_rad_s_, omega_max_rad_s_)
-                               : std::max(omega_rad_s, 0.0);
+  if (!params_.clamp_enabled) return std::max(omega_rad_s, 0.0);
+  return std::clamp(omega_rad_s, std::min(omega_min_rad_s_, speed_limit_rad_s_),
+                    speed_limit_rad_s_);
 }
 
 void MotorModel::reset(const controller::RotorArray& omega_rad_s) {

@@ -103,6 +103,9 @@ Plant::Plant(ModelPtr model, const PlantConfig& config)
   const double omega_max = config_.vehicle.maxRotorSpeed_rad_s();
   motors_.configure(config_.motor, config_.vehicle.rotor.min_speed_ratio * omega_max, omega_max,
                     dt);
+  thrust_losses_.configure(model_.get(), config_.thrust_losses);
+  battery_.configure(config_.battery, config_.vehicle.rotor.kt_N_s2,
+                     config_.vehicle.rotor.kb_over_kt_m, hover_speed_rad_s_);
   const int tilt_joint = mj_name2id(model_.get(), mjOBJ_JOINT, names::kTiltJoint);
   const int shift_joint = mj_name2id(model_.get(), mjOBJ_JOINT, names::kShiftJoint);
   tilt_servo_.configure(config_.tilt_servo, model_->jnt_range[2 * tilt_joint],
@@ -219,10 +222,13 @@ void Plant::reset(const InitialState& initial, std::uint64_t seed) {
   for (double& w : omega0) {
     if (std::isnan(w)) w = hover_speed_rad_s_;
   }
+  motors_.setSpeedLimitScale(1.0);
   motors_.reset(omega0);
   held_.tilt_rad = tilt_servo_.goal();
   held_.plate_position_m = plate_servo_.goal();
   held_.rotor_speed_rad_s = motors_.speeds_rad_s();
+  if (config_.thrust_losses.enabled()) mj_kinematics(m, d);  // the site frames of the new pose
+  updateThrustLosses();
   applyControls();
 
   mj_forward(m, d);
@@ -234,11 +240,21 @@ void Plant::reset(const InitialState& initial, std::uint64_t seed) {
   crashed_since_reset_ = crashed_;
 }
 
+void Plant::updateThrustLosses() {
+  thrust_losses_.update(model_.get(), data_.get());
+  if (battery_.params().enabled()) {
+    motors_.setSpeedLimitScale(battery_.speedLimitScale(motors_.speeds_rad_s()));
+  }
+}
+
 void Plant::applyControls() {
   mjData* d = data_.get();
   const double kt = config_.vehicle.rotor.kt_N_s2;
   const controller::RotorArray& omega = motors_.speeds_rad_s();
-  for (int i = 0; i < kNumRotors; ++i) d->ctrl[rotor_actuator_[i]] = kt * omega[i] * omega[i];
+  const controller::RotorArray& factor = thrust_losses_.factors();
+  for (int i = 0; i < kNumRotors; ++i) {
+    d->ctrl[rotor_actuator_[i]] = kt * omega[i] * omega[i] * factor[i];
+  }
   if (config_.tilt_drive.enabled) {
     d->ctrl[tilt_actuator_] = tilt_drive_.torque_Nm(
         tilt_drive_.quantizedGoal_rad(tilt_servo_.goal()), d->qpos[tilt_qpos_], d->qvel[tilt_dof_]);
@@ -265,6 +281,7 @@ void Plant::step(const controller::ActuatorCommand& command) {
   const double dt = m->opt.timestep;
   bool crashed = false;
   for (int s = 0; s < substeps_; ++s) {
+    updateThrustLosses();  // from the last step's kinematics, one physics step old
     motors_.step(held_.rotor_speed_rad_s);
     tilt_servo_.step(held_.tilt_rad, dt);
     plate_servo_.step(held_.plate_position_m, dt);
@@ -300,8 +317,9 @@ double Plant::rotorThrust_N(int rotor_1based) const {
   if (rotor_1based < 1 || rotor_1based > kNumRotors) {
     throw std::out_of_range("rotor index must be 1..8");
   }
-  const double w = motors_.speeds_rad_s()[static_cast<std::size_t>(rotor_1based - 1)];
-  return config_.vehicle.rotor.kt_N_s2 * w * w;
+  const auto i = static_cast<std::size_t>(rotor_1based - 1);
+  const double w = motors_.speeds_rad_s()[i];
+  return config_.vehicle.rotor.kt_N_s2 * w * w * thrust_losses_.factors()[i];
 }
 
 double Plant::eeCompression_m() const { return -data_->qpos[ee_qpos_]; }

@@ -16,6 +16,7 @@ PlantSnapshot::PlantSnapshot(const PlantSnapshot& other)
       tilt_servo(other.tilt_servo),
       plate_servo(other.plate_servo),
       stick_slip(other.stick_slip),
+      thrust_losses(other.thrust_losses),
       estimator(other.estimator),
       held(other.held),
       estimate(other.estimate),
@@ -42,6 +43,7 @@ PlantSnapshot Plant::snapshot() const {
   s.tilt_servo = tilt_servo_;
   s.plate_servo = plate_servo_;
   s.stick_slip = stick_slip_;
+  s.thrust_losses = thrust_losses_;
   s.estimator = estimator_;
   s.held = held_;
   s.estimate = estimate_;
@@ -61,6 +63,7 @@ void Plant::restore(const PlantSnapshot& s) {
   tilt_servo_ = s.tilt_servo;
   plate_servo_ = s.plate_servo;
   stick_slip_ = s.stick_slip;
+  thrust_losses_ = s.thrust_losses;
   estimator_ = s.estimator;
   held_ = s.held;
   estimate_ = s.estimate;
@@ -72,6 +75,7 @@ void Plant::restore(const PlantSnapshot& s) {
 void Plant::restoreEdited(const PlantSnapshot& s) {
   restore(s);
   mjData* d = data_.get();
+  updateThrustLosses();
   applyControls();
   mj_forward(model_.get(), d);
   throwIfMujocoWarning(d, "Plant::restoreEdited");

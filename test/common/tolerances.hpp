@@ -202,6 +202,22 @@ inline constexpr double kTypedResolutionTol_rad_per_step = 1e-6;
 /// The rotors' top speed, the hover speed (sqrt(m g / 8 k_t), ~800 rad/s) over the hover ratio:
 /// round-off ~1e-13 rad/s; 1e-9 rad/s.
 inline constexpr double kRotorTopSpeedTol_rad_s = 1e-9;
+/// A disc's area fraction inside a rectangle, closed-form pieces vs the circular-segment
+/// formula: a few asin / sqrt roundings of values ~1; 1e-12.
+inline constexpr double kDiscAreaFractionTol = 1e-12;
+/// Positions in a disc's plane from products of site frames and plate coordinates ~0.3 m:
+/// round-off ~1e-16 m, and mj_kinematics' rotations ~1e-15; 1e-12 m.
+inline constexpr double kDiscPlaneTol_m = 1e-12;
+/// Thrust factors and thrusts of the loss models: products of a few values ~1 (and k_t Omega^2
+/// ~5 N); 1e-12 relative.
+inline constexpr double kThrustFactorTol = 1e-12;
+/// The pack's operating point, the root of R I^2 - V I + P / eta = 0 (~50 A): round-off ~1e-13 A;
+/// 1e-9 A.
+inline constexpr double kBatteryCurrentTol_A = 1e-9;
+/// Rotors commanded above a sagging limit settle where Omega = Omega_max V(I(Omega)) / V_hover:
+/// the limit follows the speeds one physics step behind, and after 2 s the 30 ms lag's residue
+/// is e^-66; the fixed point's contraction (~0.2 per step) leaves round-off, 1e-6 rad/s.
+inline constexpr double kSagFixedPointTol_rad_s = 1e-6;
 
 // ---- sim plant and closed loop (test/sim: plant_test, closed_loop_test) ---------------------
 /// The reduced x loop without lags vs the textbook overshoot exp(-pi zeta / sqrt(1 - zeta^2)) of

@@ -124,6 +124,33 @@ TEST_F(ShippedPlantFile, BaseIdealLeavesEveryOptionUnset) {
   EXPECT_EQ(s.plant.ee_tip_height_m, std::optional<double>(0.02));
 }
 
+TEST_F(ShippedPlantFile, ThrustLossAndBatteryKeysLoadAndTheirBoundsAreOneLineEach) {
+  const Scenario s = parse(
+      "plant: {coaxial_lower_thrust_ratio: 0.7, plate_inflow_loss: 0.5, plate_width_m: 0.3, "
+      "battery_resistance_Ohm: 0.02, battery_voltage_V: 15.2}\n");
+  EXPECT_EQ(s.plant.coaxial_lower_thrust_ratio, std::optional<double>(0.7));
+  EXPECT_EQ(s.plant.plate_inflow_loss, std::optional<double>(0.5));
+  EXPECT_EQ(s.plant.plate_width_m, std::optional<double>(0.3));
+  EXPECT_EQ(s.plant.battery_resistance_Ohm, std::optional<double>(0.02));
+  EXPECT_EQ(s.plant.battery_voltage_V, std::optional<double>(15.2));
+  const std::pair<const char*, const char*> bad[] = {{"coaxial_lower_thrust_ratio: 0.4", "0.5"},
+                                                     {"plate_inflow_loss: 1.5", "1"},
+                                                     {"plate_width_m: 0.6", "0.45"},
+                                                     {"battery_resistance_Ohm: 0.1", "0.08"},
+                                                     {"battery_voltage_V: 18", "16.8"}};
+  for (const auto& [entry, range] : bad) {
+    try {
+      parse(std::string("plant: {") + entry + "}\n");
+      ADD_FAILURE() << entry << ": no error";
+    } catch (const ScenarioError& e) {
+      ASSERT_EQ(e.messages().size(), 1u) << e.what();
+      const std::string key = std::string(entry).substr(0, std::string(entry).find(':'));
+      EXPECT_NE(e.messages()[0].find("s.yaml:3: plant." + key), std::string::npos) << e.what();
+      EXPECT_NE(e.messages()[0].find(range), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(ShippedPlantFile, AModelsFolderWithoutOneGivesTheIdealPlant) {
   const Scenario s = parse("");
   EXPECT_TRUE(s.plant_base_path.empty());

@@ -12,6 +12,10 @@ aerobull_add_test(NAME sim_fidelity_options_test
   SOURCES fidelity_options_test.cpp sim_test_support.cpp
   LIBS aerobull::sim LABELS fast)
 
+aerobull_add_test(NAME sim_thrust_losses_test
+  SOURCES thrust_losses_test.cpp sim_test_support.cpp
+  LIBS aerobull::sim LABELS fast)
+
 aerobull_add_test(NAME sim_plant_test
   SOURCES plant_test.cpp sim_test_support.cpp
   LIBS aerobull::sim LABELS fast)

@@ -21,6 +21,14 @@ const std::vector<MetricSpec>& calibrationMetrics() {
        [](const PhaseMetrics& p) { return p.settled.attitude_error_max_axis_deg[1]; }, "deg"},
       {"attitude_error_max_yaw_deg",
        [](const PhaseMetrics& p) { return p.settled.attitude_error_max_axis_deg[2]; }, "deg"},
+      // the settled window's oscillation amplitudes (half peak-to-peak, detrended: the figures
+      // the oscillation verdict judges), so that a fit can ask for Case 1's stable pushes
+      {"force_oscillation_amplitude_N",
+       [](const PhaseMetrics& p) { return p.settled.force.amplitude; }, "N"},
+      {"pitch_oscillation_amplitude_deg",
+       [](const PhaseMetrics& p) { return p.settled.pitch.amplitude; }, "deg"},
+      {"yaw_oscillation_amplitude_deg",
+       [](const PhaseMetrics& p) { return p.settled.yaw.amplitude; }, "deg"},
       {"contact_fraction", [](const PhaseMetrics& p) { return p.contact_fraction; }, "1"},
       {"l_m", [](const PhaseMetrics& p) { return p.l_m; }, "m"},
   };

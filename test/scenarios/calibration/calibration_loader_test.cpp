@@ -112,6 +112,11 @@ TEST(CalibrationLoader, ScalarParametersAreTheSweepsScalarNames) {
                                              "rotor_hover_speed_ratio",
                                              "ee_static_friction",
                                              "ee_kinetic_friction",
+                                             "coaxial_lower_thrust_ratio",
+                                             "plate_inflow_loss",
+                                             "plate_width_m",
+                                             "battery_resistance_Ohm",
+                                             "battery_voltage_V",
                                              "K_x_N_m",
                                              "D_x_N_s_m",
                                              "wall_inclination_deg"};
@@ -144,7 +149,8 @@ TEST(CalibrationLoader, EachProblemIsOneLine) {
        "hinge_height_m, back_thrust_offset_m, tilt_backlash_deg, tilt_compliance_margin_deg, "
        "tilt_stiffness_Nm_per_rad, tilt_resolution_deg, mocap_rate_Hz, velocity_cutoff_Hz, "
        "rotor_hover_speed_ratio, ee_static_friction, ee_kinetic_friction, "
-       "K_x_N_m, D_x_N_s_m, wall_inclination_deg)"},
+       "coaxial_lower_thrust_ratio, plate_inflow_loss, plate_width_m, battery_resistance_Ohm, "
+       "battery_voltage_V, K_x_N_m, D_x_N_s_m, wall_inclination_deg)"},
       {"empty bounds", replaced(base, "min: 10", "min: 50"),
        "calib.yaml:5: parameters[0].max: empty bounds: max 40 is not above min 50 (allowed: "
        "min < max)"},

@@ -106,11 +106,23 @@ TEST(Residuals, PitchAndYawErrorsAreTheSettledWindowsPerAxisMaxima) {
   EXPECT_EQ(findMetric("attitude_error_max_yaw_deg")->value(p), 3.0);
 }
 
+TEST(Residuals, OscillationAmplitudesAreTheSettledWindows) {
+  PhaseMetrics p;
+  p.whole_phase.force.amplitude = 9.0;  // the step transient: not what a fit asks about
+  p.settled.force.amplitude = 0.4;
+  p.settled.pitch.amplitude = 0.2;
+  p.settled.yaw.amplitude = 1.9;
+  EXPECT_EQ(findMetric("force_oscillation_amplitude_N")->value(p), 0.4);
+  EXPECT_EQ(findMetric("pitch_oscillation_amplitude_deg")->value(p), 0.2);
+  EXPECT_EQ(findMetric("yaw_oscillation_amplitude_deg")->value(p), 1.9);
+}
+
 TEST(Residuals, MetricListNamesSummaryJsonFields) {
   for (const char* name :
        {"force_mean_N", "force_std_N", "force_max_N", "omega_ratio_max_back",
         "omega_ratio_max_front", "attitude_error_max_deg", "attitude_error_max_pitch_deg",
-        "attitude_error_max_yaw_deg", "contact_fraction"}) {
+        "attitude_error_max_yaw_deg", "force_oscillation_amplitude_N",
+        "pitch_oscillation_amplitude_deg", "yaw_oscillation_amplitude_deg", "contact_fraction"}) {
     EXPECT_NE(findMetric(name), nullptr) << name;
   }
   EXPECT_EQ(findMetric("verdict"), nullptr);

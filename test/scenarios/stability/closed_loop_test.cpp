@@ -80,11 +80,16 @@ TEST(ClosedLoop, RestoredSnapshotContinuesBitForBit) {
 
 TEST(ClosedLoop, RestoredSnapshotContinuesBitForBitWithEveryFidelityOption) {
   // the state the fidelity options add: stick-slip (it writes the pair friction into mjModel
-  // before each physics step), the tilt drive's torque law, the mocap sample-and-hold and filter
+  // before each physics step), the tilt drive's torque law, the mocap sample-and-hold and filter,
+  // the thrust-loss factors and the battery's speed limit
   Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
   s.plant.stick_slip = true;
   s.plant.tilt_drive = true;
   s.plant.mocap_velocity = true;
+  s.plant.coaxial_lower_thrust_ratio = 0.8;
+  s.plant.plate_inflow_loss = 0.5;
+  s.plant.plate_width_m = 0.45;
+  s.plant.battery_resistance_Ohm = 0.04;
   ClosedLoop loop(s);
   ASSERT_TRUE(loop.runUntil(3.0));
   const ClosedLoopSnapshot at_T = loop.snapshot();

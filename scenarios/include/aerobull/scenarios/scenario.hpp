@@ -68,6 +68,14 @@ struct PlantOverrides {
   std::optional<bool> stick_slip;
   std::optional<double> ee_static_friction;
   std::optional<double> ee_kinetic_friction;
+  // thrust lost by the lower coaxial rotors and under the plate's shadow
+  // (sim::RotorThrustLossParams)
+  std::optional<double> coaxial_lower_thrust_ratio;
+  std::optional<double> plate_inflow_loss;
+  std::optional<double> plate_width_m;
+  // the pack's voltage sag with current (sim::BatteryParams)
+  std::optional<double> battery_resistance_Ohm;
+  std::optional<double> battery_voltage_V;
 };
 
 struct InitialState {

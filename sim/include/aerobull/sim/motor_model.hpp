@@ -37,9 +37,15 @@ class MotorModel {
   /// before calling). Commands outside [Omega_min, Omega_max] are clamped when clamping is on.
   void step(const controller::RotorArray& command_rad_s);
 
+  /// Scales the top speed from the next step on (battery sag: battery_model.hpp); 1 after
+  /// configure(). Must be in (0, 1].
+  void setSpeedLimitScale(double scale);
+
   const controller::RotorArray& speeds_rad_s() const { return omega_rad_s_; }
   double omegaMin_rad_s() const { return omega_min_rad_s_; }
+  /// The nominal top speed (configure()); speedLimit_rad_s() is the one in force.
   double omegaMax_rad_s() const { return omega_max_rad_s_; }
+  double speedLimit_rad_s() const { return speed_limit_rad_s_; }
   const MotorModelParams& params() const { return params_; }
 
  private:
@@ -48,8 +54,9 @@ class MotorModel {
   MotorModelParams params_;
   double omega_min_rad_s_ = 0.0;
   double omega_max_rad_s_ = 0.0;
-  double up_factor_ = 1.0;    ///< 1 - exp(-dt / tau_up)
-  double down_factor_ = 1.0;  ///< 1 - exp(-dt / tau_down)
+  double speed_limit_rad_s_ = 0.0;  ///< omega_max times the limit scale
+  double up_factor_ = 1.0;          ///< 1 - exp(-dt / tau_up)
+  double down_factor_ = 1.0;        ///< 1 - exp(-dt / tau_down)
   controller::RotorArray omega_rad_s_{};
 };
 

@@ -20,6 +20,7 @@
 
 #include "aerobull/controller/parameters.hpp"
 #include "aerobull/controller/types.hpp"
+#include "aerobull/sim/battery_model.hpp"
 #include "aerobull/sim/contact_sensor.hpp"
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/geometry_offsets.hpp"
@@ -27,6 +28,7 @@
 #include "aerobull/sim/model_options.hpp"
 #include "aerobull/sim/motor_model.hpp"
 #include "aerobull/sim/plant_snapshot.hpp"
+#include "aerobull/sim/rotor_thrust_losses.hpp"
 #include "aerobull/sim/servo_model.hpp"
 #include "aerobull/sim/stick_slip_friction.hpp"
 #include "aerobull/sim/tilt_drive_model.hpp"
@@ -56,6 +58,12 @@ struct PlantConfig {
   /// Static and kinetic friction at the EE tip (stick_slip_friction.hpp); off in the shipped
   /// model (one coefficient, the scene's or ModelOptions::ee_friction).
   StickSlipParams stick_slip;
+  /// Thrust lost by the lower coaxial rotors and by the back rotors under the plate's shadow
+  /// (rotor_thrust_losses.hpp); off in the ideal plant.
+  RotorThrustLossParams thrust_losses;
+  /// The pack's voltage sag lowering the rotors' top speed with current (battery_model.hpp);
+  /// off in the ideal plant.
+  BatteryParams battery;
   /// Changes to the compiled MJCF (wall pose, EE friction, stiffness, damping), applied once
   /// when the plant is built (sim/model_options.hpp).
   ModelOptions model;
@@ -128,9 +136,15 @@ class Plant {
 
   /// Actual rotor speeds Omega_i [rad/s] (index i-1 for the paper's rotor i).
   const controller::RotorArray& rotorSpeeds_rad_s() const { return motors_.speeds_rad_s(); }
-  /// Thrust of rotor i (1-based) now, k_t Omega_i^2 [N].
+  /// Thrust of rotor i (1-based) now, k_t Omega_i^2 times its loss factor [N].
   double rotorThrust_N(int rotor_1based) const;
+  /// The nominal top speed Omega_max [rad/s], the reference of every speed ratio.
   double maxRotorSpeed_rad_s() const { return motors_.omegaMax_rad_s(); }
+  /// The top speed in force now (below Omega_max under battery sag) [rad/s].
+  double rotorSpeedLimit_rad_s() const { return motors_.speedLimit_rad_s(); }
+  /// T_i / (k_t Omega_i^2) now and the back discs' shadowed fractions (rotor_thrust_losses.hpp).
+  const RotorThrustLosses& thrustLosses() const { return thrust_losses_; }
+  const BatteryModel& battery() const { return battery_; }
   /// The command being held, NaN fields resolved as step() documents (rotors as commanded
   /// before clamping).
   const controller::ActuatorCommand& heldCommand() const { return held_; }
@@ -179,6 +193,8 @@ class Plant {
   friend struct PlantTestAccess;
 
   void checkModel();
+  /// Thrust factors and the battery's speed limit from the current mjData (no-ops when off).
+  void updateThrustLosses();
   void applyControls();
 
   PlantConfig config_;
@@ -190,6 +206,8 @@ class Plant {
   RateLimitedServo plate_servo_;
   TiltDrive tilt_drive_;
   StickSlipFriction stick_slip_;
+  RotorThrustLosses thrust_losses_;
+  BatteryModel battery_;
   EstimatorModel estimator_;
 
   // model indices, looked up once

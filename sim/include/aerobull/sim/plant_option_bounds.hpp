@@ -4,7 +4,19 @@
 // can use them without linking the simulator. Sources: models/MODEL_CARD.md, "Fidelity options".
 #pragma once
 
+#include <stdexcept>
+#include <string>
+
 namespace aerobull::sim::bounds {
+
+/// Throws std::invalid_argument "`what` = value outside [lo, hi]" unless lo <= value <= hi
+/// (NaN fails): the sim/ option types' second check of a value.
+inline void requireWithin(double value, double lo, double hi, const std::string& what) {
+  if (!(value >= lo && value <= hi)) {
+    throw std::invalid_argument(what + " = " + std::to_string(value) + " outside [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
 
 /// EE tip and hinge heights from the CoM plane [m]: the airframe is about 0.1 m tall between the
 /// landing-gear top and the rotor plane (the frame's crash hull spans z_B in [-0.02, 0.08] m).
@@ -40,5 +52,22 @@ inline constexpr double kMaxHoverSpeedRatio = 0.75;
 inline constexpr double kMinStaticFriction = 0.5;
 inline constexpr double kMaxStaticFriction = 2.0;
 inline constexpr double kMinKineticFriction = 0.3;
+
+/// Lower rotor of a coaxial pair at the same speed, over an isolated rotor's thrust: 0.5-1.0
+/// (measurements of coaxial propellers at 0.1-0.5 diameters spacing give 0.6-0.8; 1 is off).
+inline constexpr double kMinCoaxialLowerThrustRatio = 0.5;
+/// The plate's width along y_B [m]: from the battery's 5 cm up to the 0.45 m between the
+/// rotor pairs' centres (the model's plate is 0.12 m wide).
+inline constexpr double kMinPlateWidth_m = 0.05;
+inline constexpr double kMaxPlateWidth_m = 0.45;
+
+/// Battery sag: pack plus harness resistance up to 80 mOhm (a new 4S 6.75 Ah 25C pack is
+/// 12-20 mOhm, an aged one four times that), open-circuit voltage of a 4S LiPo between
+/// 3.5 and 4.2 V per cell, motor-and-ESC efficiency 0.5-0.9.
+inline constexpr double kMaxBatteryResistance_Ohm = 0.08;
+inline constexpr double kMinBatteryVoltage_V = 14.0;
+inline constexpr double kMaxBatteryVoltage_V = 16.8;
+inline constexpr double kMinPropulsionEfficiency = 0.5;
+inline constexpr double kMaxPropulsionEfficiency = 0.9;
 
 }  // namespace aerobull::sim::bounds

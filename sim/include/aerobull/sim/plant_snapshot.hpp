@@ -17,6 +17,7 @@
 #include "aerobull/sim/estimator_model.hpp"
 #include "aerobull/sim/model_loader.hpp"
 #include "aerobull/sim/motor_model.hpp"
+#include "aerobull/sim/rotor_thrust_losses.hpp"
 #include "aerobull/sim/servo_model.hpp"
 #include "aerobull/sim/stick_slip_friction.hpp"
 
@@ -36,6 +37,7 @@ struct PlantSnapshot {
   RateLimitedServo tilt_servo;
   RateLimitedServo plate_servo;
   StickSlipFriction stick_slip;
+  RotorThrustLosses thrust_losses;
   EstimatorModel estimator;
   controller::ActuatorCommand held;
   controller::State estimate;

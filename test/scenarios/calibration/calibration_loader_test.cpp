@@ -80,7 +80,8 @@ TEST(CalibrationLoader, TheShippedCase1FileLoads) {
 }
 
 TEST(CalibrationLoader, TheShippedFidelityFitsLoadAndUseCase1Only) {
-  for (const char* file : {"case1_fidelity_fit.yaml", "case1_fidelity_attitude_fit.yaml"}) {
+  for (const char* file : {"case1_fidelity_fit.yaml", "case1_fidelity_attitude_fit.yaml",
+                           "case1_fidelity_thrust_fit.yaml"}) {
     const Calibration c = loadCalibration(kSource + "/scenarios/calibration/" + file,
                                           kSource + "/scenarios", kSource + "/models");
     ASSERT_EQ(c.scenarios.size(), 1u) << file << ": calibrate on Case 1 only";

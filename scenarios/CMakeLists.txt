@@ -31,7 +31,8 @@ target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobul
 
 if(TARGET aerobull_sim)
   add_library(aerobull_runner src/runner.cpp src/scenario_plant.cpp src/sample_recorder.cpp
-              src/failure_monitor.cpp src/progress.cpp src/verdict_noise.cpp)
+              src/failure_monitor.cpp src/progress.cpp src/status_line.cpp
+              src/verdict_noise.cpp)
   add_library(aerobull::runner ALIAS aerobull_runner)
   target_include_directories(aerobull_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(aerobull_runner PUBLIC aerobull::scenario_core aerobull::sim

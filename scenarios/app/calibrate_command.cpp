@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "aerobull/scenarios/status_line.hpp"
 #include "commands.hpp"
 
 #ifdef AEROBULL_WITH_CALIBRATION
@@ -35,31 +36,26 @@ struct CalibrateArgs {
 #ifdef AEROBULL_WITH_CALIBRATION
 using namespace scenarios::calibration;
 
-/// "calibrate NAME: evaluation 12/60, best cost 1.23e+00, ETA 3m05s" on stderr, redrawn in
-/// place; the ETA assumes every evaluation left is needed (an upper bound).
+/// "calibrate NAME: evaluation 12/60, best cost 1.23e+00, ETA 3m05s" on stderr by the
+/// StatusLine rule (a plain line per finished evaluation when not on a terminal, at most every
+/// 5 s); the ETA assumes every evaluation left is needed (an upper bound).
 class EvaluationProgress {
  public:
   EvaluationProgress(bool enabled, std::string label)
-      : enabled_(enabled), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+      : line_(enabled, isatty(STDERR_FILENO) != 0), label_(std::move(label)) {}
   void update(int done, int total, double best) {
-    if (!enabled_) return;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const int eta = static_cast<int>(elapsed / done * (total - done) + 0.5);
-    std::fprintf(stderr, "\r%s: evaluation %d/%d, best cost %.4g, ETA %dm%02ds   ", label_.c_str(),
-                 done, total, best, eta / 60, eta % 60);
-    drawn_ = true;
+    if (!line_.due(/*milestone=*/done == total)) return;
+    const int eta = static_cast<int>(line_.elapsed_s() / done * (total - done) + 0.5);
+    char text[256];
+    std::snprintf(text, sizeof text, "%s: evaluation %d/%d, best cost %.4g, ETA %dm%02ds",
+                  label_.c_str(), done, total, best, eta / 60, eta % 60);
+    line_.draw(text);
   }
-  void finish() {
-    if (drawn_) std::fputc('\n', stderr);
-    drawn_ = false;
-  }
+  void finish() { line_.finish(); }
 
  private:
-  bool enabled_;
-  bool drawn_ = false;
+  scenarios::StatusLine line_;
   std::string label_;
-  std::chrono::steady_clock::time_point start_;
 };
 
 std::string commandLine(const CalibrateArgs& a, const std::string& out, int max_evals) {

@@ -1,11 +1,11 @@
-// Progress on stderr: sim time, phase, real-time factor. On a terminal one live line redrawn
-// with a carriage return; elsewhere (a file, a CI log) one plain newline-terminated line every
-// few seconds and at each phase change. The wall clock is used for display only, never in the
-// simulation or its outputs.
+// Progress of one run on stderr: sim time, phase, real-time factor, drawn by the StatusLine
+// rule (status_line.hpp: live on a terminal; elsewhere a plain line every few seconds and at
+// each phase change).
 #pragma once
 
-#include <chrono>
 #include <string>
+
+#include "aerobull/scenarios/status_line.hpp"
 
 namespace aerobull::scenarios {
 
@@ -20,13 +20,10 @@ class ProgressLine {
   void finish();
 
  private:
-  bool enabled_;
-  bool live_;
-  bool drawn_ = false;
+  StatusLine line_;
   int last_phase_ = -1;
   std::string label_;
   double total_sim_s_;
-  std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
 }  // namespace aerobull::scenarios

@@ -4,7 +4,8 @@ aerobull_add_test(NAME scenario_core_test
 target_compile_definitions(scenario_core_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TARGET aerobull)
-  aerobull_add_test(NAME runner_test SOURCES runner_test.cpp LIBS aerobull::runner LABELS fast)
+  aerobull_add_test(NAME runner_test SOURCES runner_test.cpp status_line_test.cpp
+                    LIBS aerobull::runner LABELS fast)
   target_compile_definitions(runner_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_test(NAME aerobull_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh

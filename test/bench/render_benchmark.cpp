@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -35,10 +36,14 @@ using aerobull::render::RenderSettings;
 using aerobull::render::VideoRecorder;
 using aerobull::render::VideoSettings;
 
-// Video rate and clip length of the end-to-end runs: 60 frames amortise ffmpeg's start-up
-// (~0.1 s) while keeping the slowest configuration near 5 s.
+// Video rate and clip length of the end-to-end runs: 80 frames keep the slowest configuration
+// near 8 s. The pipeline's throughput is timed from frame 20 to frame 80: by frame 20 ffmpeg
+// has started and the encoder's 8-frame queue has filled, so a slower writer already holds the
+// stepping thread back; the whole clip's rate (ffmpeg's start-up and x264's flush included) is
+// printed beside it.
 constexpr double kVideoFps = 30.0;
-constexpr int kClipFrames = 60;
+constexpr int kClipFrames = 80;
+constexpr int kSteadyFromFrame = 20;
 constexpr int kMultisamples = 4;
 
 // A scene of roughly the vehicle's render cost: ~30 geoms, one shadow-casting light.
@@ -160,6 +165,7 @@ void BM_EndToEnd(benchmark::State& state) {
   const std::string out = "/tmp/aerobull-render-bench-" + std::to_string(::getpid()) + ".mp4";
   const Overlay overlay = makeScenarioOverlay("push", 0.6, 0.18, 13.2);
   std::int64_t frames = 0;
+  double steady_s = 0.0;
   for (auto _ : state) {
     VideoSettings vs;
     vs.output_path = out;
@@ -168,16 +174,26 @@ void BM_EndToEnd(benchmark::State& state) {
     VideoRecorder recorder(sc.m, vs);
     mj_resetData(sc.m, sc.d);
     mj_forward(sc.m, sc.d);
+    auto steady_start = std::chrono::steady_clock::now();
     while (recorder.framesEmitted() < kClipFrames) {
       sc.d->qvel[0] = 0.5;  // keep the vehicle moving: every frame differs
       mj_step(sc.m, sc.d);
+      const std::int64_t before = recorder.framesEmitted();
       recorder.onStep(sc.m, sc.d, overlay);
+      if (before < kSteadyFromFrame && recorder.framesEmitted() >= kSteadyFromFrame) {
+        steady_start = std::chrono::steady_clock::now();
+      }
     }
+    steady_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - steady_start).count();
     recorder.finish();
     frames += recorder.framesEmitted();
   }
   std::remove(out.c_str());
   state.counters["frames"] = static_cast<double>(frames);
+  state.counters["steady_fps"] = steady_s > 0.0 ? static_cast<double>(state.iterations()) *
+                                                      (kClipFrames - kSteadyFromFrame) / steady_s
+                                                : 0.0;
 }
 
 void configurations(benchmark::internal::Benchmark* b) {
@@ -208,6 +224,7 @@ class FpsReporter : public benchmark::ConsoleReporter {
   // (kind, width, height, shadows, msaa) -> frames per second of wall time
   using Key = std::tuple<std::string, int, int, int, int>;
   std::map<Key, double> fps;
+  std::map<Key, double> steady_fps;  ///< end to end, frames 20..80 (the pipeline's throughput)
 
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
@@ -228,8 +245,10 @@ class FpsReporter : public benchmark::ConsoleReporter {
                       &msaa) != 4) {
         continue;
       }
-      fps[{name.substr(0, at), w, h, shadows, msaa}] =
-          frames->second.value / run.real_accumulated_time;
+      const Key key{name.substr(0, at), w, h, shadows, msaa};
+      fps[key] = frames->second.value / run.real_accumulated_time;
+      const auto steady = run.counters.find("steady_fps");
+      if (steady != run.counters.end()) steady_fps[key] = steady->second.value;
     }
   }
 };
@@ -242,8 +261,12 @@ void printSummary(const FpsReporter& r) {
   const double base = get("BM_Render", 640, 480, 0, 0);
   std::printf("\nframes per second (wall time), %s\n",
               g_model_path.empty() ? "built-in scene" : g_model_path.c_str());
-  std::printf("%-16s %-9s %9s %9s %10s %12s %9s\n", "config", "size", "render", "end2end",
-              "e2e/render", "render/base", "ref");
+  const auto steady = [&](int w, int h, int shadows, int msaa) {
+    const auto it = r.steady_fps.find({"BM_EndToEnd", w, h, shadows, msaa});
+    return it == r.steady_fps.end() ? 0.0 : it->second;
+  };
+  std::printf("%-16s %-9s %9s %9s %10s %9s %10s %12s %9s\n", "config", "size", "render", "e2e clip",
+              "clip/rend", "e2e flow", "flow/rend", "render/base", "ref");
   // the prototype's figures for render+readPixels (shadows without MSAA was not measured)
   const std::map<std::tuple<int, int, int, int>, double> reference = {
       {{640, 0, 0, 0}, 72},  {{640, 0, 0, 1}, 38},  {{640, 0, 1, 1}, 21},
@@ -263,17 +286,19 @@ void printSummary(const FpsReporter& r) {
         if (ref != reference.end()) {
           std::snprintf(ref_text, sizeof(ref_text), "%.0f", ref->second);
         }
-        std::printf("%-16s %4dx%-4d %9.1f %9.1f %10.2f %12.2f %9s\n", config.c_str(), size.first,
-                    size.second, render, e2e, render > 0 ? e2e / render : 0.0,
-                    base > 0 ? render / base : 0.0, ref_text);
+        const double flow = steady(size.first, size.second, shadows, msaa);
+        std::printf("%-16s %4dx%-4d %9.1f %9.1f %10.2f %9.1f %10.2f %12.2f %9s\n", config.c_str(),
+                    size.first, size.second, render, e2e, render > 0 ? e2e / render : 0.0, flow,
+                    render > 0 ? flow / render : 0.0, base > 0 ? render / base : 0.0, ref_text);
       }
     }
   }
   std::printf(
-      "render = render + readPixels + row flip; end2end = mj_step at 1 ms + render at %.0f fps "
-      "of sim time + ffmpeg libx264 veryfast yuv420p, including ffmpeg start-up; ref = "
-      "prototype render+readPixels on this kind of machine\n",
-      kVideoFps);
+      "render = render + readPixels + row flip; e2e = mj_step at 1 ms + render at %.0f fps of "
+      "sim time + ffmpeg libx264 veryfast yuv420p: 'clip' over the whole %d-frame clip (ffmpeg's "
+      "start-up and flush included), 'flow' from frame %d to %d (the pipeline's throughput); "
+      "ref = prototype render+readPixels on this kind of machine\n",
+      kVideoFps, kClipFrames, kSteadyFromFrame, kClipFrames);
 }
 
 }  // namespace

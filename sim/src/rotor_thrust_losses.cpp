@@ -6,14 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "aerobull/controller/angles.hpp"
 #include "aerobull/sim/model_names.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 #include "aerobull/sim/plant_option_bounds.hpp"
 
 namespace aerobull::sim {
 namespace {
-
-constexpr const char* kPlateCrashGeom = "crash_plate";
 
 /// Half the chord of the disc at u: sqrt(R^2 - u^2).
 double halfChord(double radius_m, double u) {
@@ -55,7 +54,7 @@ double discFractionInside(double radius_m, const DiscPlaneRect& rect) {
     const double bottom = rect.v0 > -s ? rect.v0 * (hi - lo) : -chord_integral;
     area_m2 += top - bottom;
   }
-  return area_m2 / (M_PI * R * R);
+  return area_m2 / (controller::kPi * R * R);
 }
 
 DiscPlaneRect plateShadowOnDisc(const Eigen::Vector3d& centre_B, const Eigen::Vector3d& axis_B,
@@ -102,11 +101,11 @@ void RotorThrustLosses::configure(const mjModel* m, const RotorThrustLossParams&
     if (site_[i] < 0) throw SimulationError(std::string("model has no site '") + name + "'");
   }
   base_body_ = mj_name2id(m, mjOBJ_BODY, names::kBaseBody);
-  plate_geom_ = mj_name2id(m, mjOBJ_GEOM, kPlateCrashGeom);
+  plate_geom_ = mj_name2id(m, mjOBJ_GEOM, names::kPlateCrashGeom);
   if (params.plate_inflow_loss != 0.0 &&
       (plate_geom_ < 0 || m->geom_type[plate_geom_] != mjGEOM_BOX)) {
     throw SimulationError(std::string("plate_inflow_loss needs the plate's box geom '") +
-                          kPlateCrashGeom + "'");
+                          names::kPlateCrashGeom + "'");
   }
   if (plate_geom_ >= 0) {
     half_length_m_ = m->geom_size[3 * plate_geom_];

@@ -17,6 +17,8 @@ inline constexpr const char* kTiltServo = "tilt_servo";
 inline constexpr const char* kShiftServo = "shift_servo";
 inline constexpr const char* kTiltBody = "tilt_frame";
 inline constexpr const char* kPlateBody = "plate";
+/// The plate's crash box: its sizes are the plate's (the inflow shadow uses them).
+inline constexpr const char* kPlateCrashGeom = "crash_plate";
 inline constexpr const char* kEeBody = "ee";
 inline constexpr const char* kEeTipGeom = "ee_tip";
 inline constexpr const char* kEeContactSite = "ee_contact";  ///< foremost point of the EE tip

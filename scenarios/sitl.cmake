@@ -14,6 +14,7 @@ if(TARGET aerobull_hw)
     src/sitl/sitl_result.cpp
     src/sitl/sitl_rig.cpp
     src/sitl/servo_emulators.cpp
+    src/sitl/wall_contact_detector.cpp
   )
   add_library(aerobull::sitl ALIAS aerobull_sitl)
   target_include_directories(aerobull_sitl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -402,6 +402,21 @@ inline constexpr double kHoverPositionBudget_m = 0.01;
 inline constexpr double kHoverAttitudeBudget_deg = 0.5;
 inline constexpr double kPlateShiftAttitudeBudget_deg = 2.0;
 
+/// The SITL pushes (test/scenarios/sitl/sitl_push_test.cpp in process, sitl_dds_push_test.cpp
+/// over DDS): the contact phase's settled force vs the runner's on the same plant (for the
+/// two-process run corrected by K_x times the shift of its contact point, see there). One std
+/// of the ideal plant's force noise, 0.05 N (the smallest force difference a phase's mean can
+/// claim to resolve, as calibration's kForceNoise_N): what SITL adds (float32 motor commands,
+/// the tilt in AX-12A ticks, a servo read-back one cycle old, loop jitter) moved the mean by
+/// 0.003-0.004 N when measured; a contact point 2.3 mm off moves it by 0.05 N.
+inline constexpr double kSitlPushForceTol_N = 0.05;
+/// The contact point the companion latches from the odometry (sitl/wall_contact_detector.hpp)
+/// vs the true O_B at the plant's first touch, along the push [m]: the detector sees the touch
+/// in the first cycle after it, and O_B approaches at ~1.2 m/s (4.8 mm per 4 ms cycle); the
+/// estimate's noise (4 x 0.5 mm) and the EE's compression until the plant counts 0.5 N (~1 mm)
+/// add to it; 8 mm. Measured: -1.1 to -2.2 mm. A reach wrong by a centimetre fails.
+inline constexpr double kSitlContactLatchTol_m = 0.008;
+
 /// The least-squares gradient H^T r of a saturated allocation relative to |H^T w|: zero up to
 /// the pseudo-inverse's round-off, which kPinvRelTol bounds at 1e-9; 1e-8.
 inline constexpr double kGradRelTol = 1e-8;

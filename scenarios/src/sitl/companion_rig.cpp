@@ -9,6 +9,7 @@
 #include "aerobull/hw/servo_channels.hpp"
 #include "aerobull/hw/xl430_driver.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
+#include "aerobull/scenarios/sitl/wall_contact_detector.hpp"
 #include "dds_thread_priority.hpp"
 
 namespace aerobull::scenarios::sitl {
@@ -33,12 +34,19 @@ hw::SerialParams portAt(const hw::SerialParams& vehicle_port, const std::string&
 struct CompanionRig::Impl {
   /// Re-arms a guard that disarmed before the handshake asked PX4 for anything (the vehicle is
   /// on the ground, its motors off: the latch guards against restarting motors in the air);
-  /// ends the run once PX4 confirmed a disarm the handshake asked for.
+  /// ends the run once PX4 confirmed a disarm the handshake asked for. Latches the first EE
+  /// touch the odometry shows (the push setpoints hang on it, as the runner's on the plant's).
   class Observer final : public hw::CycleObserver {
    public:
     explicit Observer(Impl& impl) : impl_(impl) {}
     void onCycle(const hw::CycleRecord& record,
                  const controller::Diagnostics& /*diagnostics*/) override {
+      if (!impl_.options.reference.hover && !impl_.contact_at_s && record.state_fresh &&
+          record.mode == hw::GuardMode::kActive && impl_.contact.touches(record.state)) {
+        impl_.reference->onContact(record.state.p_WB_W);
+        impl_.contact_at_s = record.time_s;
+        impl_.contact_p_WB_W = record.state.p_WB_W;
+      }
       if (record.mode == hw::GuardMode::kDisarmed &&
           impl_.actuators->phase() == hw::dds::OffboardPhase::kStreaming) {
         impl_.rearm();
@@ -58,7 +66,9 @@ struct CompanionRig::Impl {
   Impl(const Scenario& scenario, const CompanionOptions& options_in)
       : options(options_in),
         hardware(hw::hardwareParamsFor(scenario.controller.vehicle)),
-        controller(scenario.controller) {
+        controller(scenario.controller),
+        ee_reach_m(eeReachOf(scenario)),
+        contact(scenario.wall, ee_reach_m) {
     if (!(options.rate_Hz > 0.0)) throw std::invalid_argument("companion: rate must be > 0 Hz");
     hardware.loop.rate_Hz = options.rate_Hz;
     if (!options.realtime) {
@@ -76,8 +86,7 @@ struct CompanionRig::Impl {
     tilt_channel = std::make_unique<hw::TiltServoChannel>(*tilt_driver, hardware.tilt_map);
     plate_channel = std::make_unique<hw::PlateServoChannel>(*plate_driver, hardware.plate_map);
 
-    reference =
-        std::make_unique<ScenarioReference>(scenario, eeReachOf(scenario), options.reference);
+    reference = std::make_unique<ScenarioReference>(scenario, ee_reach_m, options.reference);
     participant = std::make_unique<hw::dds::DdsParticipant>(
         options.domain_id, "aerobull companion",
         options.realtime ? hardware.loop.realtime.fifo_priority - kDdsBelowLoopPriority : 0);
@@ -111,6 +120,10 @@ struct CompanionRig::Impl {
   std::uint64_t rearms_before_offboard = 0;
   hw::HardwareParams hardware;
   controller::Controller controller;
+  double ee_reach_m;
+  WallContactDetector contact;
+  std::optional<double> contact_at_s;  // loop time of the first touch [s]
+  Eigen::Vector3d contact_p_WB_W = Eigen::Vector3d::Zero();
   std::unique_ptr<hw::SerialTransport> tilt_port;
   std::unique_ptr<hw::SerialTransport> plate_port;
   std::unique_ptr<hw::Ax12aDriver> tilt_driver;
@@ -147,6 +160,8 @@ CompanionResult CompanionRig::run(double duration_s) {
   result.commands_sent = impl_->actuators->sentCommands();
   result.odometry_latency = impl_->odometry->receiveLatency();
   result.rearms_before_offboard = impl_->rearms_before_offboard;
+  result.contact_at_s = impl_->contact_at_s;
+  result.contact_p_WB_W = impl_->contact_p_WB_W;
   return result;
 }
 
@@ -165,6 +180,12 @@ std::string CompanionResult::summary() const {
                 odometry_latency.count, odometry_latency.median_s * 1e6,
                 odometry_latency.p99_s * 1e6, odometry_latency.max_s * 1e6);
   std::string text = loop.summary() + line;
+  if (contact_at_s) {
+    std::snprintf(line, sizeof(line),
+                  "companion: contact latched at t = %.3f s, O_B = (%.4f, %.4f, %.4f) m\n",
+                  *contact_at_s, contact_p_WB_W.x(), contact_p_WB_W.y(), contact_p_WB_W.z());
+    text += line;
+  }
   std::snprintf(
       line, sizeof(line),
       "companion: final_mode=%s phase=%s held_cycles=%llu disarmed_cycles=%llu "

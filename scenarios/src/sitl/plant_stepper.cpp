@@ -73,6 +73,10 @@ void PlantStepper::measure(const hw::CycleRecord& record,
   // the push setpoints hang on the first touch, as in the runner
   if (monitor_.touches(plant_.eeContact())) {
     reference_.onContact(plant_.state().p_WB_W);
+    if (!first_contact_s_) first_contact_s_ = record.time_s;
+  }
+  if (record.controller_ran) {
+    contact_force_.push_back(ContactForceSample{record.time_s, plant_.eeContact().normal_force_N});
   }
 
   // the flight: tracking in hover, or in waypoint phases once settled (a waypoint is a step,
@@ -109,6 +113,8 @@ void PlantStepper::report(SitlResult& result) const {
   result.plate_target_m = plate_target_m_;
   result.final_plate_m = plant_.trueState().plate_position_m;
   result.plate_arrival_s = plate_arrival_s_;
+  result.first_contact_s = first_contact_s_;
+  result.contact_force = contact_force_;
   result.plant_steps = steps_;
   result.catch_up_steps = catch_up_steps_;
   result.sim_time_s = plant_.time_s();

@@ -14,6 +14,7 @@
 #include "aerobull/hw/dds/px4_dds_convert.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/periodic_timer.hpp"
+#include "aerobull/scenarios/failure_monitor.hpp"
 #include "aerobull/scenarios/scenario_plant.hpp"
 #include "aerobull/scenarios/sitl/emulated_servo_shafts.hpp"
 #include "aerobull/scenarios/sitl/plant_motor_publisher.hpp"
@@ -203,8 +204,14 @@ struct Px4StandIn::Impl {
     }
   }
 
-  void measure(StandInResult& result) const {
+  void measure(double now_s, StandInResult& result) const {
     const controller::State truth = plant->trueState();
+    const double force_N = plant->eeContact().normal_force_N;
+    result.contact_force.push_back(ContactForceSample{now_s, force_N});
+    if (!result.first_contact_at_s && force_N > FailureRule{}.contact_latch_N) {
+      result.first_contact_at_s = now_s;
+      result.first_contact_p_WB_W = truth.p_WB_W;
+    }
     result.max_position_error_m =
         std::max(result.max_position_error_m, (truth.p_WB_W - initial.p_WB_W).norm());
     const double angle_rad = Eigen::AngleAxisd(initial.R_WB.transpose() * truth.R_WB).angle();
@@ -213,6 +220,8 @@ struct Px4StandIn::Impl {
   }
 
   static constexpr std::size_t kMaxQueuedCommands = 64;
+  /// Flight the force samples are reserved for [s]: 10 min, 2.4 MB at 250 Hz.
+  static constexpr double kMaxReservedForce_s = 600.0;
 
   const Scenario& scenario;
   StandInParams params;
@@ -267,6 +276,11 @@ StandInResult Px4StandIn::run(double duration_s) {
   const hw::RealtimeScope scope(realtime);
   result.realtime = scope.status();
 
+  // one force sample per cycle, allocated before the loop runs (up to kMaxReservedForce_s of
+  // flight; a longer run grows the vector in the loop)
+  result.contact_force.reserve(static_cast<std::size_t>(
+      std::ceil(std::min(duration_s, Impl::kMaxReservedForce_s) * s.params.rate_Hz)));
+
   hw::PeriodicTimer timer(period_s);
   const double start_s = hw::monotonicNow_s();
   timer.start();
@@ -301,6 +315,7 @@ StandInResult Px4StandIn::run(double duration_s) {
       }
       last_heartbeat_s = s.inbox.last_heartbeat_s;
       last_motor_s = s.inbox.last_motor_s;
+      if (last_motor_s >= 0.0) result.last_motors_at_s = last_motor_s;
       result.motors_received = s.inbox.motors_received;
       result.heartbeats_received = s.inbox.heartbeats_received;
       commands.swap(s.inbox.commands);
@@ -331,7 +346,7 @@ StandInResult Px4StandIn::run(double duration_s) {
     if (s.status.armed && !plant_start_s) plant_start_s = now_s;
     if (plant_start_s && result.simulation_error.empty()) {
       s.stepPlant(now_s - *plant_start_s, result);
-      if (s.status.armed) s.measure(result);
+      if (s.status.armed) s.measure(now_s, result);
     }
 
     const std::uint64_t now_us = static_cast<std::uint64_t>(now_s * 1e6);
@@ -372,6 +387,17 @@ std::string StandInResult::summary() const {
                 "initial position, max attitude deviation %.3f deg\n",
                 armed_s, max_position_error_m * 1e3, max_attitude_error_deg);
   text += line;
+  if (first_contact_at_s && armed_at_s) {
+    double max_N = 0.0;
+    for (const ContactForceSample& sample : contact_force)
+      max_N = std::max(max_N, sample.normal_force_N);
+    std::snprintf(line, sizeof(line),
+                  "sitl --dds: EE first touched the wall %.3f s after arming, true O_B = (%.4f, "
+                  "%.4f, %.4f) m; contact force max %.2f N\n",
+                  *first_contact_at_s - *armed_at_s, first_contact_p_WB_W.x(),
+                  first_contact_p_WB_W.y(), first_contact_p_WB_W.z(), max_N);
+    text += line;
+  }
   if (failsafe_at_s) {
     std::snprintf(line, sizeof(line),
                   "sitl --dds: offboard-loss failsafe fired after %.3f s of silence: disarmed\n",

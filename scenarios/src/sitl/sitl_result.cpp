@@ -1,5 +1,6 @@
 #include "aerobull/scenarios/sitl/sitl_result.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace aerobull::scenarios::sitl {
@@ -13,6 +14,18 @@ std::string stamped(const SitlEvent& event) {
 }
 
 }  // namespace
+
+double meanNormalForce_N(const std::vector<ContactForceSample>& samples, double from_s,
+                         double to_s) {
+  double sum_N = 0.0;
+  std::size_t n = 0;
+  for (const ContactForceSample& sample : samples) {
+    if (sample.time_s < from_s || sample.time_s > to_s) continue;
+    sum_N += sample.normal_force_N;
+    ++n;
+  }
+  return n > 0 ? sum_N / static_cast<double>(n) : std::nan("");
+}
 
 std::string SitlResult::summary() const {
   std::string text;

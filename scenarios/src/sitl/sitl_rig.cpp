@@ -1,5 +1,7 @@
 #include "aerobull/scenarios/sitl/sitl_rig.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -135,6 +137,11 @@ void SitlRig::watchDevices() {
 
 SitlResult SitlRig::run(double duration_s) {
   if (!(duration_s > 0.0)) throw std::invalid_argument("sitl: the duration must be > 0 s");
+  // one force sample per cycle, allocated before the loop runs (up to kMaxReservedForce_s of
+  // flight; a longer run grows the vector in the loop)
+  constexpr double kMaxReservedForce_s = 600.0;  // 10 min, 2.4 MB at 250 Hz
+  stepper_->reserveForceSamples(static_cast<std::size_t>(
+      std::ceil(std::min(duration_s, kMaxReservedForce_s) * hardware_.loop.rate_Hz)));
   result_.loop = loop_->run(duration_s);
   stepper_->report(result_);
   for (const hw::DeviceHealth* health : {&tilt_driver_->health(), &plate_driver_->health()}) {

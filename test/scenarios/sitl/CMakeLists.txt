@@ -3,8 +3,13 @@
 if(TARGET aerobull_sitl)
   # hover 5 s with the plate moving, servo faults: a few seconds each
   aerobull_add_test(NAME sitl_test SOURCES sitl_hover_test.cpp sitl_fault_test.cpp
+                    wall_contact_detector_test.cpp
                     LIBS aerobull::sitl LABELS fast TIMEOUT 120)
   target_compile_definitions(sitl_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Case 1 up to its first contact phase through the loop: 22 s of wall-clock flight
+  aerobull_add_test(NAME sitl_push_test SOURCES sitl_push_test.cpp
+                    LIBS aerobull::sitl LABELS fast TIMEOUT 120)
+  target_compile_definitions(sitl_push_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the simulator's servo models and hw/'s servo data state the same speeds
   aerobull_add_test(NAME sitl_servo_speed_agreement_test SOURCES servo_speed_agreement_test.cpp
                     LIBS aerobull::sitl LABELS fast)
@@ -23,5 +28,13 @@ if(TARGET aerobull_sitl_dds)
                     ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
   add_dependencies(sitl_dds_test aerobull)
   target_compile_definitions(sitl_dds_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             AEROBULL_BINARY="$<TARGET_FILE:aerobull>")
+  # Case 1 up to its first contact phase over DDS: 22 s of wall-clock flight plus the
+  # in-process run of the same phases
+  aerobull_add_test(NAME sitl_dds_push_test SOURCES sitl_dds_push_test.cpp
+                    LIBS aerobull::sitl_dds aerobull::process LABELS fast TIMEOUT 120
+                    ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
+  add_dependencies(sitl_dds_push_test aerobull)
+  target_compile_definitions(sitl_dds_push_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              AEROBULL_BINARY="$<TARGET_FILE:aerobull>")
 endif()

@@ -3,26 +3,18 @@
 // as a child process, over UDP loopback on a domain id of this test's PID. Each case is about
 // 10 s of wall-clock flight.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <fcntl.h>
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "../../common/tolerances.hpp"
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
-#include "aerobull/process/child_process.hpp"
 #include "aerobull/scenarios/sitl/px4_standin.hpp"
-#include "sitl_test_support.hpp"
+#include "sitl_dds_test_support.hpp"
 
 namespace aerobull::scenarios::sitl {
 namespace {
@@ -35,89 +27,22 @@ constexpr double kHover_s = 5.0;
 /// period each, 0.1 s). 3 s covers a loaded machine; the hover case waits for the arming
 /// itself and ends the companion by SIGTERM.
 constexpr double kStartUp_s = 3.0;
-/// Longest the test waits for the companion to arm the stand-in [s].
-constexpr double kArmTimeout_s = 15.0;
 /// Flight before a fault is injected [s].
 constexpr double kBeforeFault_s = 1.0;
-/// A whole-host stall the time bounds allow for [s] (the longest seen on the 2-core test
-/// machine was ~0.1 s, see sitl_test_support.hpp).
-constexpr double kHostStall_s = test::kWallClockSlack_s;
-/// Attempts of a case whose flight the guard ended before the fault under test: on this shared
-/// 2-core host a stall of the stand-in process (~0.1 s, seen in its plant thread's period
-/// statistics) starves the companion of odometry for longer than the guard's 3-cycle hold,
-/// which disarms it by design. The in-process SITL never sees this (plant and loop stall
-/// together). Each failed attempt is printed with the stall; the case fails when all do.
-constexpr int kAttempts = 3;
 using hw::dds::test::kFloat32StateTol;
+using test::Child;
+using test::companionArgs;
+using test::guardEndedFlight;
+using test::kArmTimeout_s;
+using test::kAttempts;
+using test::kHostStall_s;
+using test::outputPath;
+using test::standInParams;
+using test::StandInThread;
 
-int privateDomainId() { return 1 + static_cast<int>(static_cast<unsigned>(::getpid()) % 232u); }
-
-/// A child process whose stdout and stderr go to a file (through the project's process
-/// library, which spawns it without inheriting this process's DDS threads' descriptors).
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const std::string& output_path)
-      : output_path_(output_path), process_(argv, redirectsTo(output_path)) {}
-  /// The exit status once it ended within timeout_s, else nothing (it keeps running).
-  std::optional<int> wait(double timeout_s) {
-    if (!process_.waitFor(std::chrono::milliseconds(std::lround(timeout_s * 1e3)))) return {};
-    return process_.exitCode();
-  }
-  void kill() { process_.kill(); }
-  void terminate() { ::kill(process_.pid(), SIGTERM); }
-  std::string output() const {
-    std::ifstream in(output_path_);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
- private:
-  static process::Redirects redirectsTo(const std::string& path) {
-    process::Redirects redirects;
-    redirects.output_path = path;
-    return redirects;
-  }
-  std::string output_path_;
-  process::ChildProcess process_;
-};
-
-/// The stand-in on its own thread for at most max_s.
-class StandInThread {
- public:
-  StandInThread(Px4StandIn& stand_in, double max_s)
-      : thread_([&stand_in, max_s, this] { result_ = stand_in.run(max_s); }) {}
-  ~StandInThread() {
-    if (thread_.joinable()) thread_.join();
-  }
-  const StandInResult& join() {
-    thread_.join();
-    return result_;
-  }
-
- private:
-  StandInResult result_;
-  std::thread thread_;
-};
-
-std::vector<std::string> companionArgs(const Px4StandIn& stand_in, double duration_s) {
-  return {AEROBULL_BINARY,
-          "companion",
-          std::string(AEROBULL_SOURCE_DIR) + "/scenarios/case1.yaml",
-          "--dds",
-          "--hover",
-          "--domain-id",
-          std::to_string(privateDomainId()),
-          "--tilt-port",
-          stand_in.tiltPort(),
-          "--plate-port",
-          stand_in.platePort(),
-          "--duration-s",
-          std::to_string(duration_s)};
-}
-
-std::string outputPath(const char* name) {
-  return "sitl_dds_" + std::string(name) + "_" + std::to_string(::getpid()) + ".log";
+/// `aerobull companion --dds --hover` for duration_s.
+std::vector<std::string> hoverArgs(const Px4StandIn& stand_in, double duration_s) {
+  return companionArgs(stand_in, duration_s, {"--hover"});
 }
 
 bool waitArmedFor(const Px4StandIn& stand_in, double armed_s) {
@@ -136,12 +61,6 @@ void expectRotorsStopped(const Px4StandIn& stand_in) {
     EXPECT_DOUBLE_EQ(omega, 0.0);
 }
 
-StandInParams standInParams() {
-  StandInParams params;
-  params.domain_id = privateDomainId();
-  return params;
-}
-
 TEST(SitlDds, OdometryFromStateIsTheInverseOfTheCompanionsConversion) {
   controller::State state;
   state.p_WB_W = {0.3, -1.2, 1.5};
@@ -158,31 +77,13 @@ TEST(SitlDds, OdometryFromStateIsTheInverseOfTheCompanionsConversion) {
   EXPECT_NEAR(px4OdometryFromState(state, 42).position[2], -1.5, kFloat32StateTol);
 }
 
-/// Whether an odometry gap longer than the guard's hold (a host stall) spoilt an attempt: the
-/// guard disarmed during the flight, or (with `or_holding_at_end`) it was still holding when
-/// the flight ended. Prints the stand-in's longest plant-thread period as the evidence.
-bool guardEndedFlight(const std::string& companion_output, const StandInResult& result, int attempt,
-                      bool or_holding_at_end = false) {
-  const bool disarmed = companion_output.find("no fresh state for") != std::string::npos;
-  const bool holding =
-      or_holding_at_end && companion_output.find("final_mode=holding") != std::string::npos;
-  if (disarmed || holding) {
-    std::printf(
-        "attempt %d: the companion's guard %s (odometry gap); the stand-in's longest "
-        "plant-thread period was %.1f ms: retrying\n",
-        attempt, disarmed ? "disarmed" : "was holding at the end",
-        1e3 * result.timing.maxPeriod_s());
-  }
-  return disarmed || holding;
-}
-
 TEST(SitlDds, TwoProcessesHoverFiveSecondsWithinTheInProcessBudgets) {
   const Scenario scenario = test::hoverScenario();
   for (int attempt = 1; attempt <= kAttempts; ++attempt) {
     Px4StandIn stand_in(scenario, standInParams());
     const double companion_s = kHover_s + 2.0 * kArmTimeout_s;  // ended by SIGTERM
     StandInThread thread(stand_in, companion_s + kArmTimeout_s);
-    Child companion(companionArgs(stand_in, companion_s), outputPath("hover"));
+    Child companion(hoverArgs(stand_in, companion_s), outputPath("hover"));
     const bool flew = waitArmedFor(stand_in, kHover_s);
     companion.terminate();  // ends its loop after the cycle, with the summary
     const std::optional<int> status = companion.wait(kArmTimeout_s);
@@ -219,7 +120,7 @@ TEST(SitlDds, LostOdometryMakesTheCompanionHoldThenDisarm) {
     Px4StandIn stand_in(scenario, standInParams());
     const double companion_s = kHover_s + kStartUp_s;
     StandInThread thread(stand_in, companion_s + kArmTimeout_s);
-    Child companion(companionArgs(stand_in, companion_s), outputPath("odometry_loss"));
+    Child companion(hoverArgs(stand_in, companion_s), outputPath("odometry_loss"));
     if (!waitArmedFor(stand_in, kBeforeFault_s)) {
       stand_in.requestStop();
       const StandInResult& result = thread.join();
@@ -264,7 +165,7 @@ TEST(SitlDds, KilledCompanionTriggersTheOffboardLossFailsafe) {
   for (int attempt = 1; attempt <= kAttempts; ++attempt) {
     Px4StandIn stand_in(scenario, params);
     StandInThread thread(stand_in, kHover_s + kStartUp_s + kArmTimeout_s);
-    Child companion(companionArgs(stand_in, kHover_s + kStartUp_s), outputPath("killed"));
+    Child companion(hoverArgs(stand_in, kHover_s + kStartUp_s), outputPath("killed"));
     if (!waitArmedFor(stand_in, kBeforeFault_s)) {
       stand_in.requestStop();
       const StandInResult& result = thread.join();

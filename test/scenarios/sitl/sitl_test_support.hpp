@@ -1,12 +1,15 @@
 // What the SITL tests share: the scenario they fly, the budgets and where they come from.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "../../common/tolerances.hpp"
 #include "aerobull/hw/xl430.hpp"
+#include "aerobull/scenarios/runner.hpp"
 #include "aerobull/scenarios/scenario_loader.hpp"
 #include "aerobull/scenarios/sitl/sitl_rig.hpp"
 
@@ -22,6 +25,43 @@ inline Scenario hoverScenario() {
   s.plant = PlantOverrides{};
   s.plant_base_path.clear();
   return s;
+}
+
+/// Case 1's phases up to and with its first contact phase (approach, standoff, contact at
+/// delta_p = 0.6 m, l = 0) on the same plant as hoverScenario(): what the SITL push tests fly.
+inline Scenario firstContactScenario() {
+  Scenario s = hoverScenario();
+  std::size_t contact = 0;
+  while (contact < s.phases.size() && s.phases[contact].name != "contact") ++contact;
+  s.phases.resize(std::min(contact + 1, s.phases.size()));
+  return s;
+}
+
+/// The runner's push on a scenario (the in-process result the SITL pushes are held to): the
+/// settled force of its last phase [N] and the estimated O_B it hung the push setpoints on
+/// [m] (the estimate when the plant's contact force first exceeded the latch force).
+struct RunnerPush {
+  double settled_force_N = 0.0;
+  Eigen::Vector3d latched_p_WB_W = Eigen::Vector3d::Zero();
+  bool ok = false;
+  std::string failure;
+};
+
+inline RunnerPush runnerPush(const Scenario& scenario) {
+  RunnerPush push;
+  bool latched = false;
+  RunOptions options;
+  options.observer = [&](const sim::Plant& plant, const Sample& sample, const std::string&) {
+    if (!latched && sample.force_N > options.failure.contact_latch_N) {
+      push.latched_p_WB_W = plant.state().p_WB_W;
+      latched = true;
+    }
+  };
+  const RunResult result = runScenario(scenario, options);
+  push.ok = result.record.failure == Failure::kNone && latched;
+  push.failure = result.record.failure_detail;
+  push.settled_force_N = result.record.phases.back().force_mean_N;
+  return push;
 }
 
 /// The plate target of the SITL hover test [m].

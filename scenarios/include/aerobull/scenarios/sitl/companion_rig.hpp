@@ -6,8 +6,10 @@
 // (px4_standin.hpp), on the vehicle the U2D2's /dev/ttyUSB*.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "aerobull/controller/controller.hpp"
@@ -47,9 +49,14 @@ struct CompanionResult {
   std::uint64_t rearms_before_offboard = 0;
   /// vehicle_odometry publish-to-receive latency (stand-in -> companion).
   hw::dds::LatencySummary odometry_latency;
+  /// The first EE touch as the companion saw it (WallContactDetector on the odometry): loop
+  /// time [s] and the estimated O_B the push setpoints hang on [m]; unset in hover or before.
+  std::optional<double> contact_at_s;
+  Eigen::Vector3d contact_p_WB_W = Eigen::Vector3d::Zero();
 
-  /// The loop report, then one line `companion: final_mode=... phase=... ...` (key=value, for
-  /// scripts and the two-process tests).
+  /// The loop report, the contact line `companion: contact latched at t = T s, O_B = (x, y, z)
+  /// m` when there was one, then one line `companion: final_mode=... phase=... ...` (key=value,
+  /// for scripts and the two-process tests).
   std::string summary() const;
 };
 

@@ -3,7 +3,10 @@
 // as joint targets; then failures are checked and the flight is measured.
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <optional>
+#include <vector>
 
 #include "aerobull/hw/control_loop.hpp"
 #include "aerobull/scenarios/failure_monitor.hpp"
@@ -37,6 +40,8 @@ class PlantStepper final : public hw::CycleObserver {
   /// checks and measures. Never throws: a simulator error is a flight failure.
   void onCycle(const hw::CycleRecord& record, const controller::Diagnostics& diagnostics) override;
 
+  /// Room for the contact force of this many cycles, so the loop's cycles do not allocate.
+  void reserveForceSamples(std::size_t cycles) { contact_force_.reserve(cycles); }
   /// Fills the flight fields of result.
   void report(SitlResult& result) const;
 
@@ -60,6 +65,8 @@ class PlantStepper final : public hw::CycleObserver {
   double max_attitude_error_rad_ = 0.0;
   double plate_target_m_ = 0.0;
   std::optional<double> plate_arrival_s_;
+  std::optional<double> first_contact_s_;
+  std::vector<ContactForceSample> contact_force_;
   std::uint64_t steps_ = 0;
   std::uint64_t catch_up_steps_ = 0;
 };

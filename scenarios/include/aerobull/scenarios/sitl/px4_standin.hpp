@@ -24,17 +24,23 @@
 // flown by direct actuator setpoints has no controller for in this stand-in: it stops the
 // rotors, the conservative end.)
 //
+// The push: the stand-in owns the plant, so it records the EE's contact force on the wall (what
+// a force sensor on the wall would measure; the companion does not see it, it learns of the
+// touch from the odometry, wall_contact_detector.hpp) once per cycle while armed.
+//
 // On the ground until armed: the scenario's vehicle starts in the air, and PX4 would not spin
 // the rotors before arming, so the plant is held at its initial state (not stepped) until the
 // first arming; odometry of that state is published all along. Afterwards it runs in
 // wall-clock time, catching up after skipped deadlines as PlantStepper does.
 #pragma once
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "aerobull/hw/ax12a_emulator.hpp"
 #include "aerobull/hw/dds/latency_recorder.hpp"
@@ -44,6 +50,7 @@
 #include "aerobull/hw/realtime.hpp"
 #include "aerobull/hw/xl430_emulator.hpp"
 #include "aerobull/scenarios/scenario.hpp"
+#include "aerobull/scenarios/sitl/sitl_result.hpp"
 #include "aerobull/sim/plant.hpp"
 
 namespace aerobull::scenarios::sitl {
@@ -92,6 +99,16 @@ struct StandInResult {
   /// setpoint) [m] and largest angle of the true attitude from the initial one [deg].
   double max_position_error_m = 0.0;
   double max_attitude_error_deg = 0.0;
+  /// Monotonic clock [s] of the last ActuatorMotors received (the companion's last cycle).
+  std::optional<double> last_motors_at_s;
+  /// The first EE touch (normal force above FailureRule::contact_latch_N, the runner's rule):
+  /// monotonic clock [s] and the true O_B then [m].
+  std::optional<double> first_contact_at_s;
+  Eigen::Vector3d first_contact_p_WB_W = Eigen::Vector3d::Zero();
+  /// The EE's normal force on the wall, every cycle while armed (0 off the wall), stamped with
+  /// the monotonic clock.
+  std::vector<ContactForceSample> contact_force;
+
   /// A simulator error ends the plant (the DDS side keeps answering).
   std::string simulation_error;
   double sim_time_s = 0.0;

@@ -12,6 +12,17 @@
 
 namespace aerobull::scenarios::sitl {
 
+/// The EE's normal force on the wall in one cycle of a SITL flight (the plant's contact
+/// sensor: what a force sensor on the wall would read).
+struct ContactForceSample {
+  double time_s = 0.0;  ///< loop time (SitlResult) or monotonic clock (StandInResult) [s]
+  double normal_force_N = 0.0;
+};
+
+/// Mean normal force of the samples in [from_s, to_s] [N]; NaN when none lies there.
+double meanNormalForce_N(const std::vector<ContactForceSample>& samples, double from_s,
+                         double to_s);
+
 /// One line of the run's log, stamped with the loop cycle and loop time it happened in.
 struct SitlEvent {
   std::uint64_t cycle = 0;
@@ -44,6 +55,10 @@ struct SitlResult {
   double plate_target_m = 0.0;
   double final_plate_m = 0.0;
   std::optional<double> plate_arrival_s;
+  /// The first EE touch (normal force above FailureRule::contact_latch_N, where the push
+  /// setpoints latch), loop time [s]; and the normal force every cycle the controller ran.
+  std::optional<double> first_contact_s;
+  std::vector<ContactForceSample> contact_force;
   /// Plant steps taken, and how many of them caught up after skipped loop deadlines.
   std::uint64_t plant_steps = 0;
   std::uint64_t catch_up_steps = 0;

@@ -1,5 +1,6 @@
 #include "aerobull/scenarios/sitl/companion_rig.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <stdexcept>
 
@@ -41,6 +42,8 @@ struct CompanionRig::Impl {
     explicit Observer(Impl& impl) : impl_(impl) {}
     void onCycle(const hw::CycleRecord& record,
                  const controller::Diagnostics& /*diagnostics*/) override {
+      // a stop asked for before run() began (ControlLoop::run clears its own flag at its start)
+      if (impl_.stop_requested.load()) impl_.loop->requestStop();
       if (!impl_.options.reference.hover && !impl_.contact_at_s && record.state_fresh &&
           record.mode == hw::GuardMode::kActive && impl_.contact.touches(record.state)) {
         impl_.reference->onContact(record.state.p_WB_W);
@@ -117,6 +120,9 @@ struct CompanionRig::Impl {
   }
 
   CompanionOptions options;
+  /// requestStop() was called (from a signal handler, any thread): it holds for the next run()
+  /// as well, where the loop's own flag would have been cleared.
+  std::atomic<bool> stop_requested{false};
   std::uint64_t rearms_before_offboard = 0;
   hw::HardwareParams hardware;
   controller::Controller controller;
@@ -165,7 +171,10 @@ CompanionResult CompanionRig::run(double duration_s) {
   return result;
 }
 
-void CompanionRig::requestStop() { impl_->loop->requestStop(); }
+void CompanionRig::requestStop() {
+  impl_->stop_requested.store(true);
+  impl_->loop->requestStop();
+}
 
 void CompanionRig::rearm() { impl_->rearm(); }
 

@@ -73,6 +73,9 @@ class CompanionRig {
   /// Runs the loop for duration_s [s] of wall-clock time, until requestStop(), or (with
   /// stop_when_disarmed) until PX4 confirmed the disarm.
   CompanionResult run(double duration_s);
+  /// Ends run() after its current cycle; asked before run() began, run() ends after its first
+  /// cycle (a SIGTERM between the handler's installation and run() is not lost).
+  /// Async-signal-safe.
   void requestStop();
   /// Leaves a latched disarm on both ends at once: the loop's guard (ControlLoop::rearm) and
   /// the handshake (DdsActuatorSink::rearm), which then streams, switches and arms again. Not

@@ -30,9 +30,12 @@ if(TARGET aerobull_sitl_dds)
   target_compile_definitions(sitl_dds_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              AEROBULL_BINARY="$<TARGET_FILE:aerobull>")
   # Case 1 up to its first contact phase over DDS: 22 s of wall-clock flight plus the
-  # in-process run of the same phases
+  # in-process run of the same phases, 23 s in all. Labelled slow although it takes less than
+  # 30 s: a flight this long over two processes is what host stalls disarm (see the README,
+  # "DDS link"): at load average 4.7 all three attempts were disarmed once, which the fast
+  # stage (under ASan, tests in parallel) would make the rule
   aerobull_add_test(NAME sitl_dds_push_test SOURCES sitl_dds_push_test.cpp
-                    LIBS aerobull::sitl_dds aerobull::process LABELS fast TIMEOUT 120
+                    LIBS aerobull::sitl_dds aerobull::process LABELS slow TIMEOUT 240
                     ENVIRONMENT ${AEROBULL_FASTDDS_TEST_ENVIRONMENT})
   add_dependencies(sitl_dds_push_test aerobull)
   target_compile_definitions(sitl_dds_push_test PRIVATE AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,7 +5,9 @@
 // it touches once it reaches the wall plane. The in-process runs latch on the plant's contact
 // force instead (FailureMonitor::touches); both then hang the push setpoints on the estimated
 // O_B (ReferenceGenerator::onContact), so they differ only by when the touch is seen: the
-// estimate's latency times the approach speed (a few mm, README "DDS link").
+// force rule takes the estimate at the true touch, which lags it by the estimate's latency
+// times the approach speed (~1 cm in Case 1); this rule takes it once the estimate itself shows
+// the touch, within a cycle of the true O_B (README "DDS link").
 #pragma once
 
 #include <Eigen/Core>

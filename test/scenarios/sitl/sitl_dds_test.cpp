@@ -13,6 +13,7 @@
 #include "aerobull/controller/frames.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/hw/px4_odometry_source.hpp"
+#include "aerobull/scenarios/sitl/companion_rig.hpp"
 #include "aerobull/scenarios/sitl/px4_standin.hpp"
 #include "sitl_dds_test_support.hpp"
 
@@ -75,6 +76,30 @@ TEST(SitlDds, OdometryFromStateIsTheInverseOfTheCompanionsConversion) {
   EXPECT_LT((back.R_WB - state.R_WB).norm(), kFloat32StateTol);
   // NED: z down
   EXPECT_NEAR(px4OdometryFromState(state, 42).position[2], -1.5, kFloat32StateTol);
+}
+
+TEST(SitlDds, AStopAskedForBeforeTheCompanionRunsEndsItsRunAfterTheFirstCycle) {
+  // what a SIGTERM between the companion's handler installation and its loop's start does
+  // (ControlLoop::run clears the loop's own stop flag when it begins); the stand-in is not run,
+  // its servo emulators answer on their own
+  const Scenario scenario = test::hoverScenario();
+  Px4StandIn stand_in(scenario, standInParams());
+  CompanionOptions options;
+  options.domain_id = test::privateDomainId();
+  options.reference.hover = true;
+  options.realtime = false;
+  options.tilt_port = stand_in.tiltPort();
+  options.plate_port = stand_in.platePort();
+  CompanionRig rig(scenario, options);
+  rig.requestStop();
+  constexpr double kRun_s = 5.0;
+  const double start_s = hw::monotonicNow_s();
+  const CompanionResult result = rig.run(kRun_s);
+  const double ran_s = hw::monotonicNow_s() - start_s;
+  std::printf("a stop asked for before run(%.0f s): ended after %llu cycles, %.3f s\n", kRun_s,
+              static_cast<unsigned long long>(result.loop.counters.cycles), ran_s);
+  EXPECT_EQ(result.loop.counters.cycles, 1u);
+  EXPECT_LT(ran_s, kRun_s / 2.0);
 }
 
 TEST(SitlDds, TwoProcessesHoverFiveSecondsWithinTheInProcessBudgets) {

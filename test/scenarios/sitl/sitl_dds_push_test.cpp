@@ -83,7 +83,7 @@ TEST(SitlDdsPush, Case1sFirstContactPushesWithTheInProcessForce) {
 
     ASSERT_TRUE(status.has_value()) << "the companion did not end";
     EXPECT_EQ(*status, 0);
-    EXPECT_NE(output.find("final_mode=active phase=engaged"), std::string::npos);
+    EXPECT_TRUE(test::endedFlying(output));
     EXPECT_TRUE(result.simulation_error.empty()) << result.simulation_error;
     ASSERT_TRUE(result.last_motors_at_s.has_value());
     EXPECT_FALSE(result.failsafe_at_s && *result.failsafe_at_s < *result.last_motors_at_s)

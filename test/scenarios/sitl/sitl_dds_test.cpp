@@ -117,12 +117,12 @@ TEST(SitlDds, TwoProcessesHoverFiveSecondsWithinTheInProcessBudgets) {
     const std::string output = companion.output();
     std::printf("--- companion ---\n%s--- stand-in ---\n%s", output.c_str(),
                 result.summary().c_str());
-    if (attempt < kAttempts && guardEndedFlight(output, result, attempt, flew)) continue;
+    if (attempt < kAttempts && guardEndedFlight(output, result, attempt)) continue;
 
     EXPECT_TRUE(flew) << "not armed, or disarmed within " << kHover_s << " s";
     ASSERT_TRUE(status.has_value()) << "the companion did not end";
     EXPECT_EQ(*status, 0);
-    EXPECT_NE(output.find("final_mode=active phase=engaged"), std::string::npos);
+    EXPECT_TRUE(test::endedFlying(output));
     EXPECT_NE(output.find("sink_errors=0"), std::string::npos);
     ASSERT_TRUE(result.armed_at_s.has_value());
     EXPECT_GE(result.armed_s, kHover_s);

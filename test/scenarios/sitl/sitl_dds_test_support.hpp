@@ -120,21 +120,29 @@ inline std::string outputPath(const char* name) {
 }
 
 /// Whether an odometry gap longer than the guard's hold (a host stall) spoilt an attempt: the
-/// guard disarmed during the flight, or (with `or_holding_at_end`) it was still holding when
-/// the flight ended. Prints the stand-in's longest plant-thread period as the evidence.
+/// guard disarmed during the flight. Prints the stand-in's longest plant-thread period as the
+/// evidence.
 inline bool guardEndedFlight(const std::string& companion_output, const StandInResult& result,
-                             int attempt, bool or_holding_at_end = false) {
+                             int attempt) {
   const bool disarmed = companion_output.find("no fresh state for") != std::string::npos;
-  const bool holding =
-      or_holding_at_end && companion_output.find("final_mode=holding") != std::string::npos;
-  if (disarmed || holding) {
+  if (disarmed) {
     std::printf(
-        "attempt %d: the companion's guard %s (odometry gap); the stand-in's longest "
+        "attempt %d: the companion's guard disarmed (odometry gap); the stand-in's longest "
         "plant-thread period was %.1f ms: retrying\n",
-        attempt, disarmed ? "disarmed" : "was holding at the end",
-        1e3 * result.timing.maxPeriod_s());
+        attempt, 1e3 * result.timing.maxPeriod_s());
   }
-  return disarmed || holding;
+  return disarmed;
+}
+
+/// The companion's summary says it was still flying when its run ended: engaged with PX4, and
+/// its guard in its last cycle active or holding (not disarmed). Holding is no fault: the
+/// stand-in publishes on its own 4 ms timer, whose phase against the loop's stays where the two
+/// started, so when they start nearly in phase a cycle often finds no new sample (the next one
+/// finds two): up to 14 % of the cycles held one cycle, never 4 in a row, in a run with no
+/// period above 12 ms, and the last cycle is then as likely a held one.
+inline bool endedFlying(const std::string& companion_output) {
+  return companion_output.find("final_mode=active phase=engaged") != std::string::npos ||
+         companion_output.find("final_mode=holding phase=engaged") != std::string::npos;
 }
 
 }  // namespace aerobull::scenarios::sitl::test

@@ -404,12 +404,14 @@ inline constexpr double kPlateShiftAttitudeBudget_deg = 2.0;
 
 /// The SITL pushes (test/scenarios/sitl/sitl_push_test.cpp in process, sitl_dds_push_test.cpp
 /// over DDS): the contact phase's settled force vs the runner's on the same plant (for the
-/// two-process run corrected by K_x times the shift of its contact point, see there). One std
-/// of the ideal plant's force noise, 0.05 N (the smallest force difference a phase's mean can
-/// claim to resolve, as calibration's kForceNoise_N): what SITL adds (float32 motor commands,
-/// the tilt in AX-12A ticks, a servo read-back one cycle old, loop jitter) moved the mean by
-/// 0.003-0.004 N when measured; a contact point 2.3 mm off moves it by 0.05 N.
-inline constexpr double kSitlPushForceTol_N = 0.05;
+/// two-process run corrected by K_x times the shift of its contact point, see there) [N]. What
+/// SITL adds (float32 motor commands, the tilt in AX-12A ticks, a servo read-back one cycle old,
+/// loop jitter) moved the mean by 0.003-0.004 N in release on a quiet host; what a loaded host
+/// adds to a wall-clock flight (a servo missing its replies for a few cycles, skipped deadlines
+/// caught up in bursts) moved it by up to 0.08 N under ASan beside other tests. 0.15 N: twice
+/// that; a contact point 7 mm off moves the force by 0.15 N, and the uncorrected two-process
+/// force (0.24 N above the runner's) fails.
+inline constexpr double kSitlPushForceTol_N = 0.15;
 /// The contact point the companion latches from the odometry (sitl/wall_contact_detector.hpp)
 /// vs the true O_B at the plant's first touch, along the push [m]: the detector sees the touch
 /// in the first cycle after it, and O_B approaches at ~1.2 m/s (4.8 mm per 4 ms cycle); the

@@ -15,6 +15,7 @@ add_library(aerobull_scenario_core
   src/scenario_loader.cpp
   src/reference_generator.cpp
   src/metrics.cpp
+  src/sample_spool.cpp
   src/outputs.cpp
   src/phase_metrics_json.cpp
   src/gnuplot.cpp

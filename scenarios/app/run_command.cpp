@@ -138,14 +138,27 @@ int runCommand(const Paths& paths, const RunArgs& args) {
     return kExitCouldNotRun;
   }
 
+  // the time series goes to the stage row by row as the run goes, so the run keeps no samples
+  // (its memory stays flat however long it runs)
+  std::optional<scenarios::TimeseriesWriter> timeseries;
+  try {
+    timeseries.emplace((fs::path(stage->dir()) / "timeseries.csv").string());
+  } catch (const std::exception& e) {
+    std::cerr << "aerobull run: " << e.what() << "\n";
+    return kExitCouldNotRun;
+  }
   scenarios::RunOptions options;
   options.progress = progressWanted(args.progress);
   options.stop = &interruptFlag();
+  options.observer = [&](const sim::Plant&, const scenarios::Sample& s, const std::string&) {
+    timeseries->write(s);
+  };
 #ifdef AEROBULL_WITH_RENDER
   std::unique_ptr<render::VideoRecorder> video;
   if (!args.video.empty()) {
     options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
                            const std::string& phase) {
+      timeseries->write(s);
       // the renderer's start-up (~1 s) cannot be interrupted: none once the run is to stop
       if (interrupted()) return;
       if (!video) {
@@ -198,8 +211,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
 
   try {
     const fs::path dir(stage->dir());
-    scenarios::writeFileAtomically((dir / "timeseries.csv").string(),
-                                   scenarios::timeseriesCsv(result.record));
+    timeseries->finish();
     scenarios::writeFileAtomically(
         (dir / "summary.json").string(),
         scenarios::summaryJson(scenario, result.record, result.model_hash));

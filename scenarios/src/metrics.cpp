@@ -46,14 +46,14 @@ OscillationFigures oscillationOf(const std::vector<double>& x, double dt_s, doub
 }
 
 /// Figures of the samples of phase `index` with time >= start_s (all of them for -inf).
-WindowFigures windowFigures(const std::vector<Sample>& samples, int index, double start_s,
+WindowFigures windowFigures(const SampleSource& samples, int index, double start_s,
                             const StabilityRule& rule) {
   WindowFigures w;
   std::vector<double> force, back, front, pitch, yaw;
   std::array<double, 3> err_max{0.0, 0.0, 0.0};
   double t_first = 0.0, t_last = 0.0;
-  for (const Sample& s : samples) {
-    if (s.phase != index || s.time_s < start_s) continue;
+  samples([&](const Sample& s) {
+    if (s.phase != index || s.time_s < start_s) return;
     if (force.empty()) t_first = s.time_s;
     t_last = s.time_s;
     force.push_back(s.force_N);
@@ -72,7 +72,7 @@ WindowFigures windowFigures(const std::vector<Sample>& samples, int index, doubl
       const double e = std::abs(std::remainder(s.attitude_deg[a] - s.attitude_ref_deg[a], 360.0));
       err_max[a] = std::max(err_max[a], e);
     }
-  }
+  });
   w.samples = static_cast<int>(force.size());
   if (force.empty()) return w;
   // a NaN sample is a failure the runner flags; summarize() would throw on it
@@ -105,6 +105,15 @@ WindowFigures windowFigures(const std::vector<Sample>& samples, int index, doubl
 PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
                                  const std::vector<Sample>& samples, double phase_start_s,
                                  Failure failure, bool completed, const StabilityRule& rule) {
+  const SampleSource source = [&samples](const std::function<void(const Sample&)>& visit) {
+    for (const Sample& s : samples) visit(s);
+  };
+  return computePhaseMetrics(scenario, index, source, phase_start_s, failure, completed, rule);
+}
+
+PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index, const SampleSource& samples,
+                                 double phase_start_s, Failure failure, bool completed,
+                                 const StabilityRule& rule) {
   const Phase& phase = scenario.phases.at(static_cast<std::size_t>(index));
   PhaseMetrics m;
   m.name = phase.name;
@@ -117,8 +126,8 @@ PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
   const double window_start = phase_start_s + phase.settle_s;
   double force_sum = 0.0, force_sq = 0.0, plate_sum = 0.0;
   int in_contact = 0;
-  for (const Sample& s : samples) {
-    if (s.phase != index || s.time_s < window_start) continue;
+  samples([&](const Sample& s) {
+    if (s.phase != index || s.time_s < window_start) return;
     ++m.samples;
     force_sum += s.force_N;
     force_sq += s.force_N * s.force_N;
@@ -131,7 +140,7 @@ PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
       double& slot = back ? m.omega_ratio_max_back : m.omega_ratio_max_front;
       slot = std::max(slot, s.rotor_ratio[static_cast<std::size_t>(i)]);
     }
-  }
+  });
   if (m.samples > 0) {
     const double n = m.samples;
     m.force_mean_N = force_sum / n;

@@ -26,13 +26,51 @@ void appendNumber(std::string& out, double v, int decimals) {
   out += (buf[0] == '-' && std::strtod(buf, nullptr) == 0.0) ? buf + 1 : buf;
 }
 
+// rows are written in blocks of about this size: few system calls, little memory
+constexpr std::size_t kWriteBufferBytes = 1 << 20;
+
+std::string temporaryPathFor(const std::string& path) {
+  const std::filesystem::path final_path(path);
+  return (final_path.parent_path() /
+          ("." + final_path.filename().string() + ".tmp" + std::to_string(getpid())))
+      .string();
+}
+
+std::string timeseriesHeader() {
+  std::string out =
+      "time_s,phase,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,roll_ref_deg,pitch_ref_deg,"
+      "yaw_ref_deg,attitude_error_deg,plate_m,plate_ref_m,tilt_deg,tilt_ref_deg,delta_p_m,"
+      "force_N,friction_N,contact";
+  for (int i = 1; i <= 8; ++i) out += ",rotor" + std::to_string(i) + "_ratio";
+  out += ",saturated\n";
+  return out;
+}
+
+void appendTimeseriesRow(std::string& out, const Sample& s) {
+  appendNumber(out, s.time_s, 3);
+  out += ',' + std::to_string(s.phase);
+  for (double v : s.position_m) appendNumber(out += ',', v, 5);
+  for (double v : s.attitude_deg) appendNumber(out += ',', v, 4);
+  for (double v : s.attitude_ref_deg) appendNumber(out += ',', v, 4);
+  appendNumber(out += ',', s.attitude_error_deg, 4);
+  appendNumber(out += ',', s.plate_m, 5);
+  appendNumber(out += ',', s.plate_ref_m, 5);
+  appendNumber(out += ',', s.tilt_deg, 4);
+  appendNumber(out += ',', s.tilt_ref_deg, 4);
+  appendNumber(out += ',', s.delta_p_m, 3);
+  appendNumber(out += ',', s.force_N, 4);
+  appendNumber(out += ',', s.friction_N, 4);
+  out += s.contact ? ",1" : ",0";
+  for (double v : s.rotor_ratio) appendNumber(out += ',', v, 4);
+  out += ',' + std::to_string(s.saturated) + '\n';
+}
+
 }  // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path final_path(path);
-  const fs::path tmp = final_path.parent_path() /
-                       ("." + final_path.filename().string() + ".tmp" + std::to_string(getpid()));
+  const fs::path tmp = temporaryPathFor(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)
@@ -54,32 +92,45 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 std::string timeseriesCsv(const RunRecord& record) {
-  std::string out =
-      "time_s,phase,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,roll_ref_deg,pitch_ref_deg,"
-      "yaw_ref_deg,attitude_error_deg,plate_m,plate_ref_m,tilt_deg,tilt_ref_deg,delta_p_m,"
-      "force_N,friction_N,contact";
-  for (int i = 1; i <= 8; ++i) out += ",rotor" + std::to_string(i) + "_ratio";
-  out += ",saturated\n";
+  std::string out = timeseriesHeader();
   out.reserve(record.samples.size() * 260);
-  for (const Sample& s : record.samples) {
-    appendNumber(out, s.time_s, 3);
-    out += ',' + std::to_string(s.phase);
-    for (double v : s.position_m) appendNumber(out += ',', v, 5);
-    for (double v : s.attitude_deg) appendNumber(out += ',', v, 4);
-    for (double v : s.attitude_ref_deg) appendNumber(out += ',', v, 4);
-    appendNumber(out += ',', s.attitude_error_deg, 4);
-    appendNumber(out += ',', s.plate_m, 5);
-    appendNumber(out += ',', s.plate_ref_m, 5);
-    appendNumber(out += ',', s.tilt_deg, 4);
-    appendNumber(out += ',', s.tilt_ref_deg, 4);
-    appendNumber(out += ',', s.delta_p_m, 3);
-    appendNumber(out += ',', s.force_N, 4);
-    appendNumber(out += ',', s.friction_N, 4);
-    out += s.contact ? ",1" : ",0";
-    for (double v : s.rotor_ratio) appendNumber(out += ',', v, 4);
-    out += ',' + std::to_string(s.saturated) + '\n';
-  }
+  for (const Sample& s : record.samples) appendTimeseriesRow(out, s);
   return out;
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::string& path)
+    : path_(path), tmp_(temporaryPathFor(path)), out_(tmp_, std::ios::binary | std::ios::trunc) {
+  if (!out_)
+    throw std::runtime_error(path + ": cannot write (check the folder exists and is writable)");
+  buffer_ = timeseriesHeader();
+}
+
+TimeseriesWriter::~TimeseriesWriter() {
+  if (finished_) return;
+  out_.close();
+  std::error_code ignore;
+  std::filesystem::remove(tmp_, ignore);
+}
+
+void TimeseriesWriter::write(const Sample& s) {
+  appendTimeseriesRow(buffer_, s);
+  if (buffer_.size() >= kWriteBufferBytes) flushBuffer();
+}
+
+void TimeseriesWriter::flushBuffer() {
+  out_ << buffer_;
+  buffer_.clear();
+  if (!out_) throw std::runtime_error(path_ + ": write failed (disk full?)");
+}
+
+void TimeseriesWriter::finish() {
+  flushBuffer();
+  out_.close();
+  if (!out_) throw std::runtime_error(path_ + ": write failed (disk full?)");
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw std::runtime_error(path_ + ": cannot rename into place: " + ec.message());
+  finished_ = true;
 }
 
 std::string summaryJson(const Scenario& scenario, const RunRecord& record,

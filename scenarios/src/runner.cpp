@@ -9,6 +9,7 @@
 #include "aerobull/scenarios/progress.hpp"
 #include "aerobull/scenarios/reference_generator.hpp"
 #include "aerobull/scenarios/sample_recorder.hpp"
+#include "aerobull/scenarios/sample_spool.hpp"
 #include "aerobull/sim/mujoco_error.hpp"
 
 namespace aerobull::scenarios {
@@ -29,8 +30,15 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   RunResult result;
   result.model_hash = modelHash(plant);
   RunRecord& record = result.record;
-  record.samples.reserve(static_cast<std::size_t>(scenario.duration_s() / plant.controlPeriod_s()) +
-                         8);
+  if (options.keep_samples) {
+    record.samples.reserve(
+        static_cast<std::size_t>(scenario.duration_s() / plant.controlPeriod_s()) + 8);
+  }
+  // the current phase's samples, for its metrics: memory stays bounded however long the phase
+  SampleSpool phase_samples;
+  const SampleSource spooled = [&phase_samples](const std::function<void(const Sample&)>& visit) {
+    phase_samples.forEach(visit);
+  };
 
   controller::Controller ctrl(scenario.controller);
   ReferenceGenerator references(scenario, plant.eeReach_m());
@@ -61,8 +69,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
       // what happened, from the true state
       const controller::State truth = plant.trueState();
-      const Sample& s = record.samples.emplace_back(
-          recordSample(plant, truth, {ref, cmd, ctrl.diagnostics()}, k, phase.delta_p_m));
+      const Sample s =
+          recordSample(plant, truth, {ref, cmd, ctrl.diagnostics()}, k, phase.delta_p_m);
+      phase_samples.append(s);
+      if (options.keep_samples) record.samples.push_back(s);
       if (options.observer) options.observer(plant, s, phase.name);
 
       // failures end the run; the outputs are still written
@@ -79,15 +89,17 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     if (result.interrupted) break;
     const Failure failure = monitor.failure();
     record.failure_detail = monitor.detail();
-    record.phases.push_back(computePhaseMetrics(scenario, k, record.samples, phase_start_s, failure,
+    record.phases.push_back(computePhaseMetrics(scenario, k, spooled, phase_start_s, failure,
                                                 failure == Failure::kNone, stability));
+    phase_samples.clear();
     phase_start_s += steps * dt;
     if (options.stop_after_s && plant.time_s() >= *options.stop_after_s) break;
     if (failure != Failure::kNone) {
       record.failure = failure;
       for (int rest = k + 1; rest < static_cast<int>(scenario.phases.size()); ++rest) {
-        record.phases.push_back(computePhaseMetrics(scenario, rest, {}, phase_start_s,
-                                                    Failure::kNone, false, stability));
+        record.phases.push_back(computePhaseMetrics(scenario, rest, std::vector<Sample>{},
+                                                    phase_start_s, Failure::kNone, false,
+                                                    stability));
       }
       break;
     }

@@ -4,9 +4,14 @@
 #include "aerobull/scenarios/runner.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "../common/tolerances.hpp"
 #include "aerobull/controller/angles.hpp"
@@ -20,20 +25,49 @@ const std::string kModels = std::string(AEROBULL_SOURCE_DIR) + "/models";
 const std::string kData = std::string(AEROBULL_SOURCE_DIR) + "/test/scenarios/data";
 const std::string kScenarios = std::string(AEROBULL_SOURCE_DIR) + "/scenarios";
 
+RunOptions keepingSamples() {
+  RunOptions options;
+  options.keep_samples = true;
+  return options;
+}
+
 TEST(Runner, SameSeedGivesByteIdenticalTimeseries) {
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
-  const RunResult a = runScenario(s), b = runScenario(s);
+  const RunResult a = runScenario(s, keepingSamples()), b = runScenario(s, keepingSamples());
   EXPECT_EQ(timeseriesCsv(a.record), timeseriesCsv(b.record));
   EXPECT_EQ(summaryJson(s, a.record, a.model_hash), summaryJson(s, b.record, b.model_hash));
   // and the seed matters: the estimator noise differs
-  RunOptions other;
+  RunOptions other = keepingSamples();
   other.seed = 4;
   EXPECT_NE(timeseriesCsv(a.record), timeseriesCsv(runScenario(s, other).record));
 }
 
+TEST(Runner, KeepsNoSamplesUnlessAskedAndItsObserverSeesEachOnce) {
+  // what `aerobull run` does: timeseries.csv written from the observer while the run goes
+  const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
+  const std::string csv =
+      testing::TempDir() + "runner_observer_" + std::to_string(getpid()) + "_timeseries.csv";
+  RunOptions streamed;
+  std::optional<TimeseriesWriter> writer(csv);
+  streamed.observer = [&](const sim::Plant&, const Sample& sample, const std::string&) {
+    writer->write(sample);
+  };
+  const RunResult a = runScenario(s, streamed);
+  writer->finish();
+  const RunResult b = runScenario(s, keepingSamples());
+  EXPECT_TRUE(a.record.samples.empty());
+  EXPECT_EQ(b.record.samples.size(), static_cast<std::size_t>(9.0 / 0.004));
+  std::ifstream in(csv, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::remove(csv.c_str());
+  EXPECT_EQ(text.str(), timeseriesCsv(b.record));
+  EXPECT_EQ(summaryJson(s, a.record, a.model_hash), summaryJson(s, b.record, b.model_hash));
+}
+
 TEST(Runner, PushSettlesAtImpedanceForce) {
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
-  const RunResult r = runScenario(s);
+  const RunResult r = runScenario(s, keepingSamples());
   ASSERT_EQ(r.record.phases.size(), 2u);
   const PhaseMetrics& push = r.record.phases[1];
   EXPECT_TRUE(push.stable) << push.verdict;
@@ -52,7 +86,7 @@ TEST(Runner, FlipIsDetectedAndEndsTheRun) {
   s.controller.gains.KI_Nm_per_rad.setZero();
   s.initial.position_W_m.z() = 3.0;
   s.phases[0].waypoint_W_m->z() = 3.0;
-  const RunResult r = runScenario(s);
+  const RunResult r = runScenario(s, keepingSamples());
   EXPECT_EQ(r.record.failure, Failure::kFlip) << failureName(r.record.failure);
   EXPECT_FALSE(r.record.phases[0].stable);
   EXPECT_EQ(r.record.phases[0].verdict, "flip");
@@ -65,7 +99,7 @@ TEST(Runner, StopFlagEndsTheRunAfterTheStepThatSawIt) {
   // raised during step 600 (t = 2.4 s, the push phase), as a signal handler would
   std::atomic<bool> stop{false};
   std::size_t steps = 0;
-  RunOptions options;
+  RunOptions options = keepingSamples();
   options.stop = &stop;
   options.observer = [&](const sim::Plant&, const Sample&, const std::string&) {
     if (++steps == 600) stop = true;

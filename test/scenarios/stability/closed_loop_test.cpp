@@ -46,7 +46,9 @@ void expectSameSeries(const std::vector<Sample>& a, const std::vector<Sample>& b
 
 TEST(ClosedLoop, GivesTheRunnersSamplesBitForBit) {
   const Scenario s = loadScenario(kData + "/short_push.yaml", kModels);
-  const RunResult run = runScenario(s);
+  RunOptions keep;
+  keep.keep_samples = true;
+  const RunResult run = runScenario(s, keep);
   ClosedLoop loop(s);
   std::vector<Sample> samples;
   while (std::optional<Sample> sample = loop.step()) samples.push_back(*sample);

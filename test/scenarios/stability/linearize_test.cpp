@@ -235,7 +235,9 @@ TEST(Linearize, UnstableModeGrowsAsTheNonlinearRun) {
 
   // the nonlinear run from 1 cm off the setpoint
   s.initial.position_W_m.x() += 0.01;
-  const RunResult run = runScenario(s);
+  RunOptions keep;
+  keep.keep_samples = true;
+  const RunResult run = runScenario(s, keep);
   ASSERT_EQ(run.record.failure, Failure::kNone) << run.record.failure_detail;
   std::vector<double> x;
   for (const Sample& sample : run.record.samples) {

@@ -1,6 +1,9 @@
 // Per-phase metrics and the stability verdict (rule documented in the README).
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "aerobull/scenarios/run_record.hpp"
 #include "aerobull/scenarios/scenario.hpp"
 
@@ -33,7 +36,16 @@ struct StabilityRule {
   double attitude_noise_std_deg = kAttitudeNoiseStdDeg;
 };
 
-/// Metrics of phase `index` over samples with time >= phase start + settle_s.
+/// Calls its argument with every sample of a run (or of one phase), in time order; may be
+/// called several times, each time with the same samples (a SampleSpool read back).
+using SampleSource = std::function<void(const std::function<void(const Sample&)>&)>;
+
+/// Metrics of phase `index` over samples with time >= phase start + settle_s (the samples of
+/// other phases are skipped).
+PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index, const SampleSource& samples,
+                                 double phase_start_s, Failure failure, bool completed,
+                                 const StabilityRule& rule = {});
+/// The same over samples in memory.
 PhaseMetrics computePhaseMetrics(const Scenario& scenario, int index,
                                  const std::vector<Sample>& samples, double phase_start_s,
                                  Failure failure, bool completed, const StabilityRule& rule = {});

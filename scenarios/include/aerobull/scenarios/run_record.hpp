@@ -1,4 +1,5 @@
-// What one run records: a sample per control step, and the events that end a run early.
+// What one run records: its phase metrics and the events that end a run early (and, when asked,
+// a sample per control step).
 #pragma once
 
 #include <array>
@@ -84,7 +85,7 @@ struct PhaseMetrics {
 };
 
 struct RunRecord {
-  std::vector<Sample> samples;
+  std::vector<Sample> samples;  ///< empty unless RunOptions::keep_samples
   std::vector<PhaseMetrics> phases;
   Failure failure = Failure::kNone;
   std::string failure_detail;

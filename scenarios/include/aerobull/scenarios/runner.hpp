@@ -37,6 +37,10 @@ struct RunOptions {
   /// Polled after every control step (a signal handler sets it): once true the run ends there
   /// with RunResult::interrupted, and its record is incomplete (callers write nothing of it).
   const std::atomic<bool>* stop = nullptr;
+  /// Keep every sample in RunRecord::samples (232 bytes per control step: 210 MB per simulated
+  /// hour). Off, the record holds the phase metrics only and the run's memory stays bounded
+  /// (sample_spool.hpp); a caller that writes the time series gets each sample from `observer`.
+  bool keep_samples = false;
 };
 
 struct RunResult {
@@ -51,7 +55,9 @@ struct RunResult {
 
 /// Runs to the end or to the first failure. Throws sim::ModelLoadError / SimulationError
 /// subclasses only for problems before the first step (model, configuration); a failure
-/// during the run is recorded in the result instead.
+/// during the run is recorded in the result instead. Also throws std::runtime_error when a
+/// phase longer than SampleSpool::kSamplesInMemory steps cannot spool its samples (TMPDIR
+/// not writable, disk full), and whatever the observer throws.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options = {});
 
 }  // namespace aerobull::scenarios

@@ -215,7 +215,8 @@ int runCommand(const Paths& paths, const RunArgs& args) {
     scenarios::writeFileAtomically(
         (dir / "summary.json").string(),
         scenarios::summaryJson(scenario, result.record, result.model_hash));
-    if (!args.no_plots) scenarios::writePlots(dir.string(), scenario, result.record);
+    if (!args.no_plots)
+      scenarios::writePlots(dir.string(), scenario, result.record, &interruptFlag());
     if (!interrupted()) stage->publish();
   } catch (const std::exception& e) {
     if (!interrupted()) {

@@ -106,7 +106,7 @@ int writeSweep(const SweepResults& results, const std::string& out_dir, bool plo
     // every file complete before any is in place: an interruption leaves out_dir as it was
     StagedOutput stage(out_dir);
     try {
-      writeSweepOutputs(stage.dir(), results, plots);
+      writeSweepOutputs(stage.dir(), results, plots, &interruptFlag());
     } catch (const std::exception&) {
       if (!interrupted()) stage.keep();  // the gnuplot log the message names stays
       throw;

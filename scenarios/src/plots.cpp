@@ -98,7 +98,7 @@ std::string forcePlot(const Scenario& scenario, const RunRecord& record, const s
 }  // namespace
 
 std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& scenario,
-                                    const RunRecord& record) {
+                                    const RunRecord& record, const std::atomic<bool>* stop) {
   const fs::path dir(out_dir);
   const std::string csv = (dir / "timeseries.csv").string();
   struct Plot {
@@ -108,12 +108,15 @@ std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& 
       {"push.png", ""}, {"rotors.png", ""}, {"attitude.png", ""}, {"force_vs_delta_p.png", ""}};
   std::vector<std::string> written;
   for (const Plot& p : plots) {
-    drawWithGnuplot(out_dir, p.file, [&](const std::string& tmp_png) {
-      if (p.file == "push.png") return pushPlot(csv, tmp_png);
-      if (p.file == "rotors.png") return rotorsPlot(csv, tmp_png);
-      if (p.file == "attitude.png") return attitudePlot(csv, tmp_png);
-      return forcePlot(scenario, record, tmp_png);
-    });
+    drawWithGnuplot(
+        out_dir, p.file,
+        [&](const std::string& tmp_png) {
+          if (p.file == "push.png") return pushPlot(csv, tmp_png);
+          if (p.file == "rotors.png") return rotorsPlot(csv, tmp_png);
+          if (p.file == "attitude.png") return attitudePlot(csv, tmp_png);
+          return forcePlot(scenario, record, tmp_png);
+        },
+        stop);
     written.push_back((dir / p.file).string());
   }
   return written;

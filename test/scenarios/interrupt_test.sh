@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Interrupted and resumed work, end to end: SIGINT / SIGTERM stop `run` (with and without
-# --video) and `sweep` within a second with exit 130 / 143, one line saying what was kept, no
-# child process and no temporary file left; `sweep --resume` computes only the missing points
+# --video, and while gnuplot draws) and `sweep` (also while gnuplot draws its maps) within a
+# second with exit 130 / 143, one line saying what was kept, no child process and no temporary
+# file left; `sweep --resume` computes only the missing points
 # and its outputs are byte-identical to a run in one go; a record of another grid is refused;
 # SIGKILL at seeded random moments leaves the output folder as it was or complete.
 # Usage: interrupt_test.sh AEROBULL_BINARY SOURCE_DIR
@@ -86,6 +87,34 @@ else
     { bad "run --video: ffmpeg never started"; cat "$tmp/e"; }
 fi
 
+# --- SIGTERM while gnuplot draws a plot: gnuplot ended, exit 143, nothing left ----------------
+# a gnuplot that never finishes (first on PATH): without the stop the run would wait a minute
+mkdir -p "$tmp/fakebin" "$tmp/plotstop"
+printf '#!/bin/sh\necho $$ >>"%s/gnuplot.pids"\nexec sleep 60\n' "$tmp" >"$tmp/fakebin/gnuplot"
+chmod +x "$tmp/fakebin/gnuplot"
+gnuplot_started() { [[ -s $tmp/gnuplot.pids ]]; }
+PATH=$tmp/fakebin:$PATH "$bin" run "$data/short_push.yaml" --out "$tmp/plotstop/run" >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+if wait_for gnuplot_started; then
+  t0=$(now_ms)
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  elapsed=$(($(now_ms) - t0))
+  [[ $rc == 143 ]] && ((elapsed < max_stop_ms)) && [[ $(wc -l <"$tmp/e") == 1 ]] &&
+    grep -qE "^aerobull run: interrupted \(SIGTERM\) after the run, before its outputs were in place; nothing written to $tmp/plotstop/run$" "$tmp/e" &&
+    ok "run: SIGTERM while gnuplot draws stops in ${elapsed} ms, exit 143, one line" ||
+    { bad "run: SIGTERM while plotting (rc $rc, ${elapsed} ms)"; cat "$tmp/e"; }
+  kill -0 "$(head -n 1 "$tmp/gnuplot.pids")" 2>/dev/null && bad "run: gnuplot still running" || ok "run: gnuplot ended"
+  [[ $(wc -l <"$tmp/gnuplot.pids") == 1 ]] && ok "run: no further plot started" || bad "run: $(wc -l <"$tmp/gnuplot.pids") gnuplots started"
+  [[ -z $(ls -A "$tmp/plotstop") ]] && ok "run: no output folder, no stage, no plot temporaries left" ||
+    bad "run: left $(ls -A "$tmp/plotstop")"
+else
+  wait $pid
+  bad "run: the fake gnuplot never started"; cat "$tmp/e"
+fi
+rm -f "$tmp/gnuplot.pids"
+
 # --- SIGINT during sitl (the real-time loop against the emulators): exit 130, the last line ---
 "$bin" sitl "$data/short_push.yaml" --duration-s 60 --no-realtime >"$tmp/o" 2>"$tmp/e" &
 pid=$!
@@ -123,6 +152,28 @@ same_outputs() {  # folder: every final file byte-identical to the reference's
   local f
   for f in $finals; do cmp -s "$tmp/ref_sweep/$f" "$1/$f" || return 1; done
 }
+
+# --- SIGINT while gnuplot draws a sweep's map: gnuplot ended, exit 130, the records kept ---------
+PATH=$tmp/fakebin:$PATH "$bin" sweep "$grids/tiny_grid.yaml" --jobs 2 --out "$tmp/mapstop" >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+if wait_for gnuplot_started; then
+  t0=$(now_ms)
+  kill -INT $pid
+  wait $pid
+  rc=$?
+  elapsed=$(($(now_ms) - t0))
+  [[ $rc == 130 ]] && ((elapsed < max_stop_ms)) && [[ $(wc -l <"$tmp/e") == 2 ]] &&
+    tail -n 1 "$tmp/e" | grep -qE "^aerobull sweep: interrupted \(SIGINT\) while writing the outputs; 5 of 5 points kept in $tmp/mapstop/points/ " &&
+    ok "sweep: SIGINT while gnuplot draws a map stops in ${elapsed} ms, exit 130, one line" ||
+    { bad "sweep: SIGINT while plotting (rc $rc, ${elapsed} ms)"; cat "$tmp/e"; }
+  kill -0 "$(head -n 1 "$tmp/gnuplot.pids")" 2>/dev/null && bad "sweep: gnuplot still running" || ok "sweep: gnuplot ended"
+  [[ ! -e $tmp/mapstop/sweep.csv && -z $(leftovers "$tmp/mapstop") ]] &&
+    ok "sweep: no final file, no stage, no plot temporaries" || bad "sweep: left $(ls -A "$tmp/mapstop") $(leftovers "$tmp/mapstop")"
+else
+  wait $pid
+  bad "sweep: the fake gnuplot never started"; cat "$tmp/e"
+fi
+rm -f "$tmp/gnuplot.pids"
 
 # --- SIGINT during sweep, then --resume: only the missing points, byte-identical outputs ------
 "$bin" sweep "$grids/tiny_grid.yaml" --jobs 1 --no-plots --out "$tmp/int_sweep" >"$tmp/o" 2>"$tmp/e" &

@@ -268,7 +268,7 @@ std::string sweepJson(const SweepResults& results) {
 }
 
 std::vector<std::string> writeSweepOutputs(const std::string& out_dir, const SweepResults& results,
-                                           bool plots) {
+                                           bool plots, const std::atomic<bool>* stop) {
   const std::filesystem::path dir(out_dir);
   std::vector<std::string> written = {(dir / "sweep.csv").string(), (dir / "sweep.json").string()};
   // every text first: a failure in any leaves none behind
@@ -282,7 +282,7 @@ std::vector<std::string> writeSweepOutputs(const std::string& out_dir, const Swe
     writeFileAtomically(written.back(), map_csv);
   }
   if (plots) {
-    for (const std::string& png : writeSweepPlots(out_dir, results)) written.push_back(png);
+    for (const std::string& png : writeSweepPlots(out_dir, results, stop)) written.push_back(png);
   }
   return written;
 }

@@ -60,7 +60,8 @@ std::string factorScript(const SweepResults& results, const std::string& png) {
 
 }  // namespace
 
-std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results) {
+std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results,
+                                         const std::atomic<bool>* stop) {
   const fs::path dir(out_dir);
   const std::string& measure = results.header.measure_phase;
   std::vector<MapSpec> maps = {
@@ -82,12 +83,14 @@ std::vector<std::string> writeSweepPlots(const std::string& out_dir, const Sweep
   }
   std::vector<std::string> written;
   for (const MapSpec& m : maps) {
-    drawWithGnuplot(dir.string(), m.file,
-                    [&](const std::string& tmp_png) { return mapScript(m, results, tmp_png); });
+    drawWithGnuplot(
+        dir.string(), m.file,
+        [&](const std::string& tmp_png) { return mapScript(m, results, tmp_png); }, stop);
     written.push_back((dir / m.file).string());
   }
-  drawWithGnuplot(dir.string(), "force_factor.png",
-                  [&](const std::string& tmp_png) { return factorScript(results, tmp_png); });
+  drawWithGnuplot(
+      dir.string(), "force_factor.png",
+      [&](const std::string& tmp_png) { return factorScript(results, tmp_png); }, stop);
   written.push_back((dir / "force_factor.png").string());
   return written;
 }

@@ -4,6 +4,7 @@
 // bytes.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,9 @@ std::string sweepJson(const SweepResults& results);
 
 /// Writes sweep.csv, sweep.json, with the grid's `stability` stability_map.csv, and (with
 /// plots) the PNG maps into out_dir (which must exist), each atomically. Returns the files
-/// written; throws std::runtime_error naming the file.
+/// written; throws std::runtime_error naming the file, or once `stop` is true while the maps
+/// are drawn (writeSweepPlots).
 std::vector<std::string> writeSweepOutputs(const std::string& out_dir, const SweepResults& results,
-                                           bool plots);
+                                           bool plots, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace aerobull::scenarios::sweep

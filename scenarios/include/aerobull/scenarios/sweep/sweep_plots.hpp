@@ -2,6 +2,7 @@
 // for a single run.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace aerobull::scenarios::sweep {
 /// with the grid's `stability` damping_map.png (damping ratio of the least-damped mode per
 /// cell, stabilityMapCsv's data), and force_factor.png (F_max_stable / (m g) over l). Returns the
 /// files written; throws std::runtime_error when gnuplot is missing or fails, naming the plot and
-/// its log.
-std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results);
+/// its log, or once `stop` is true (drawWithGnuplot, gnuplot.hpp).
+std::vector<std::string> writeSweepPlots(const std::string& out_dir, const SweepResults& results,
+                                         const std::atomic<bool>* stop = nullptr);
 
 }  // namespace aerobull::scenarios::sweep

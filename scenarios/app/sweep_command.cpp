@@ -22,7 +22,8 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       "--resume", args->resume,
       "output folder of an interrupted sweep of this grid: run only the points missing from "
       "its points/ records, then write the outputs (byte-identical to a run in one go); with "
-      "--slurm, submit only the array tasks whose shards are missing");
+      "--shard, only that shard's points; with --slurm, submit only the array tasks whose "
+      "shards are missing (each resumes from its points' records)");
   sweep->add_flag("--yes", args->yes, "run a grid of more than --max-points points");
   sweep
       ->add_option("--max-points", args->max_points,
@@ -54,7 +55,7 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       ->needs(slurm);
   sweep->add_flag("--wait", args->wait, "wait for the array, then merge into --out")->needs(slurm);
   slurm->excludes(bench);
-  resume->excludes(bench)->excludes("--shard");
+  resume->excludes(bench);
 
   auto* merge = sweep->add_subcommand(
       "merge", "combine shard outputs (shard-I-of-N.json) into sweep.csv, sweep.json and maps");

@@ -148,8 +148,9 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
   const int total = static_cast<int>(grid->points.size());
   const std::vector<int> indices = shardIndices(total, spec.shard, spec.shards);
   const int jobs = sweepJobs(args);
-  // a whole-grid run keeps every finished point at once (OUT/points/): --resume needs no more
-  const bool records = args.shard.empty();
+  // every finished point is kept at once (OUT/points/): --resume needs no more. The shards of a
+  // Slurm array share their --out, so a shard reads and replaces the records of its points only
+  const bool whole_grid = args.shard.empty();
   const std::string records_dir = (fs::path(out) / kPointRecordsFolder).string();
   const InterruptHandlers interrupt_handlers;
 
@@ -164,17 +165,23 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     shard.header = headerOf(*grid, scene.hash());
     if (resume) {
       try {
-        kept = loadPointRecords(records_dir, shard.header);
+        kept = whole_grid ? loadPointRecords(records_dir, shard.header)
+                          : loadPointRecords(records_dir, shard.header, indices);
       } catch (const MergeError& e) {
         for (const auto& m : e.messages()) std::cerr << m << "\n";
         return kExitInvalidInput;
       }
     } else {
       if (!makeOutputDir(out)) return kExitCouldNotRun;
+      // a run from zero: no earlier points
       std::error_code ec;
-      if (records) fs::remove_all(records_dir, ec);  // a run from zero: no earlier points
+      if (whole_grid) {
+        fs::remove_all(records_dir, ec);
+      } else {
+        removePointRecords(records_dir, total, indices);
+      }
     }
-    if (records && !makeOutputDir(records_dir)) return kExitCouldNotRun;
+    if (!makeOutputDir(records_dir)) return kExitCouldNotRun;
     std::vector<char> done(static_cast<std::size_t>(total), 0);
     for (const PointResult& p : kept) done[static_cast<std::size_t>(p.index)] = 1;
     for (int i : indices) {
@@ -182,11 +189,7 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     }
     PoolHooks hooks;
     hooks.stop = &interruptFlag();
-    if (records) {
-      hooks.finished = [&](const PointResult& p) {
-        writePointRecord(records_dir, shard.header, p);
-      };
-    }
+    hooks.finished = [&](const PointResult& p) { writePointRecord(records_dir, shard.header, p); };
     const std::string label = args.shard.empty() ? grid->name : grid->name + " shard " + args.shard;
     SweepProgress progress(progressWanted(args.progress), label, static_cast<int>(todo.size()));
     shard.points = runPoints(*grid, scene, todo, jobs, progress, hooks);
@@ -197,21 +200,19 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     }
   }
   const auto reportInterrupted = [&](const char* when) {
-    // counted on disk: a point that failed meanwhile may have left the pool's result empty
+    // counted on disk (this run's points only): a point that failed meanwhile may have left the
+    // pool's result empty
     std::size_t points = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(records_dir, ec)) {
-      points += e.path().filename().string().rfind("shard-", 0) == 0 ? 1 : 0;
+    for (int i : indices) {
+      points += fs::exists(fs::path(records_dir) / shardFileName(i, total), ec) ? 1 : 0;
     }
-    if (records) {
-      std::fprintf(stderr,
-                   "aerobull sweep: interrupted (%s) %s; %zu of %d points kept in %s/ (resume "
-                   "with --resume %s)\n",
-                   interruptName(), when, points, total, records_dir.c_str(), out.c_str());
-    } else {
-      std::fprintf(stderr, "aerobull sweep: interrupted (%s) %s; nothing written to %s\n",
-                   interruptName(), when, out.c_str());
-    }
+    const std::string shard_arg = whole_grid ? "" : " --shard " + args.shard;
+    std::fprintf(stderr,
+                 "aerobull sweep: interrupted (%s) %s; %zu of %zu points kept in %s/ (resume "
+                 "with --resume %s%s)\n",
+                 interruptName(), when, points, indices.size(), records_dir.c_str(), out.c_str(),
+                 shard_arg.c_str());
     return interruptExitCode();
   };
   if (interrupted()) {
@@ -224,7 +225,12 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
   std::fprintf(stderr, "%s: %zu points on %d jobs in %.1f s%s\n", grid->name.c_str(), todo.size(),
                jobs, secondsSince(start), resumed.c_str());
 
-  if (!args.shard.empty()) {
+  // the kept points read back from their records, the new ones from memory: the records hold
+  // every number at full precision, so the outputs are the bytes of a one-go run
+  for (PointResult& p : kept) shard.points.push_back(std::move(p));
+  std::sort(shard.points.begin(), shard.points.end(),
+            [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
+  if (!whole_grid) {
     const std::string file = (fs::path(out) / shardFileName(spec.shard, spec.shards)).string();
     try {
       scenarios::writeFileAtomically(file, shardJson(shard));
@@ -235,11 +241,6 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     std::printf("wrote %s (%zu of %d points)\n", file.c_str(), shard.points.size(), total);
     return kExitOk;
   }
-  // the kept points read back from their records, the new ones from memory: the records hold
-  // every number at full precision, so the outputs are the bytes of a one-go run
-  for (PointResult& p : kept) shard.points.push_back(std::move(p));
-  std::sort(shard.points.begin(), shard.points.end(),
-            [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
   // a one-go run is the single shard of one: the same merge as shards get
   const int rc = writeSweep(mergeShards({shard}, {"(local run)"}), out, !args.no_plots);
   return interrupted() ? reportInterrupted("while writing the outputs") : rc;

@@ -135,6 +135,7 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
       return mergeInto(job, !args.no_plots);
     }
     job.tasks = *missing;
+    job.resume = true;
   }
   const std::string script = sbatchScript(job);
   if (args.dry_run) {
@@ -147,6 +148,9 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
   if (!resume) {
     removeStale(shardsDir(job), std::regex(R"(shard-\d+-of-\d+\.json)"));
     removeStale(logsDir(job), std::regex(R"(task-\d+\.log)"));
+    // the points' records of an earlier array (another grid, maybe) are not this one's
+    std::error_code ec;
+    fs::remove_all(fs::path(shardsDir(job)) / kPointRecordsFolder, ec);
   }
   const std::string script_path = (fs::path(logsDir(job)) / "sweep.sbatch").string();
   std::string job_id;

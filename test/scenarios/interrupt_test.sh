@@ -3,7 +3,8 @@
 # --video, and while gnuplot draws) and `sweep` (also while gnuplot draws its maps) within a
 # second with exit 130 / 143, one line saying what was kept, no child process and no temporary
 # file left; `sweep --resume` computes only the missing points
-# and its outputs are byte-identical to a run in one go; a record of another grid is refused;
+# and its outputs are byte-identical to a run in one go, and so does `--shard I/N --resume` for
+# one shard of a Slurm array (its shard file byte-identical); a record of another grid is refused;
 # SIGKILL at seeded random moments leaves the output folder as it was or complete.
 # Usage: interrupt_test.sh AEROBULL_BINARY SOURCE_DIR
 set -u
@@ -211,13 +212,57 @@ same_outputs "$tmp/int_sweep" && ok "--resume: $(echo $finals) byte-identical to
   bad "--resume: outputs differ from the one-go run"
 [[ -z $(leftovers "$tmp/int_sweep") ]] && ok "--resume: no temporary files" || bad "--resume: left $(leftovers "$tmp/int_sweep")"
 
+# --- one --shard of a Slurm array, interrupted, then resumed from its points' records -----------
+# shard 0 of 2 holds points 0, 2, 4; shard 1 of 2 shares the folder (as Slurm tasks share --out)
+"$bin" sweep "$grids/tiny_grid.yaml" --shard 0/2 --jobs 1 --out "$tmp/ref_shard" >"$tmp/o" 2>"$tmp/e" ||
+  { bad "reference shard run"; cat "$tmp/e"; }
+"$bin" sweep "$grids/tiny_grid.yaml" --shard 1/2 --jobs 1 --out "$tmp/shard" >"$tmp/o" 2>"$tmp/e" ||
+  { bad "shard 1/2 run"; cat "$tmp/e"; }
+[[ $(ls "$tmp/shard/points") == "$(printf 'shard-1-of-5.json\nshard-3-of-5.json')" ]] &&
+  ok "--shard 1/2: one record per point of the shard in points/" || bad "--shard records: $(ls "$tmp/shard/points")"
+"$bin" sweep "$grids/tiny_grid.yaml" --shard 0/2 --jobs 1 --out "$tmp/shard" >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+first_shard_record() { [[ -e $tmp/shard/points/shard-0-of-5.json ]]; }
+wait_for first_shard_record
+kill -TERM $pid
+wait $pid
+rc=$?
+kept=$(ls "$tmp/shard/points" | grep -cE 'shard-[024]-of-5')
+[[ $rc == 143 && $(wc -l <"$tmp/e") == 1 ]] &&
+  grep -qE "^aerobull sweep: interrupted \(SIGTERM\) after [0-9.]+ s; $kept of 3 points kept in $tmp/shard/points/ \(resume with --resume $tmp/shard --shard 0/2\)$" "$tmp/e" &&
+  [[ ! -e $tmp/shard/shard-0-of-2.json ]] &&
+  ok "--shard: SIGTERM exits 143, one line: $kept of 3 points kept, how to resume" ||
+  { bad "--shard: SIGTERM (rc $rc)"; cat "$tmp/e"; }
+"$bin" sweep "$grids/tiny_grid.yaml" --shard 0/2 --resume "$tmp/shard" --jobs 1 >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && grep -qF "$((3 - kept)) points on 1 jobs" "$tmp/e" && grep -qF "($kept kept from the earlier run)" "$tmp/e" &&
+  ok "--shard --resume runs only the $((3 - kept)) missing points of the shard" || { bad "--shard --resume (rc $rc)"; cat "$tmp/e"; }
+cmp -s "$tmp/shard/shard-0-of-2.json" "$tmp/ref_shard/shard-0-of-2.json" &&
+  ok "--shard --resume: shard-0-of-2.json byte-identical to an uninterrupted shard run" ||
+  bad "--shard --resume: the shard file differs"
+[[ -e $tmp/shard/points/shard-1-of-5.json && -e $tmp/shard/points/shard-3-of-5.json && -z $(leftovers "$tmp/shard") ]] &&
+  ok "--shard: the other shard's records untouched, no temporary" || bad "--shard: points/ now $(ls -A "$tmp/shard/points")"
+# a shard run without --resume starts from zero: its own records replaced, the other shard's kept
+"$bin" sweep "$grids/tiny_grid.yaml" --shard 1/2 --jobs 1 --out "$tmp/shard" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 0 ]] && grep -qF "2 points on 1 jobs" "$tmp/e" && ! grep -q 'kept from' "$tmp/e" &&
+  [[ $(ls "$tmp/shard/points" | wc -l) == 5 ]] && "$bin" sweep merge "$tmp/shard" --no-plots --out "$tmp/shard_merged" >/dev/null 2>&1 &&
+  cmp -s "$tmp/shard_merged/sweep.csv" "$tmp/ref_sweep/sweep.csv" &&
+  ok "--shard without --resume runs all its points; the two shards merge to the one-go sweep.csv" ||
+  { bad "--shard from zero (rc $rc)"; cat "$tmp/e"; }
+# another grid's records in the shared folder: refused in one line, nothing changed
+before=$(ls -lR --time-style=full-iso "$tmp/shard")
+"$bin" sweep "$tmp/other_grid.yaml" --shard 0/2 --resume "$tmp/shard" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 2 && $(wc -l <"$tmp/e") == 1 ]] && grep -qE "^$tmp/shard/points/shard-0-of-5\.json: made by another sweep: its seed is 11, the grid's 12 " "$tmp/e" &&
+  [[ $(ls -lR --time-style=full-iso "$tmp/shard") == "$before" ]] &&
+  ok "--shard --resume with another grid: exit 2, one line, nothing changed" || { bad "--shard --resume other grid (rc $rc)"; cat "$tmp/e"; }
+
 # --- --slurm --resume: the per-point records are the shards of an N-point array; with tasks 1
 # and 3 missing, only those are submitted (--dry-run: the script, nothing written)
 mkdir -p "$tmp/resub/shards"
 for i in 0 2 4; do cp "$tmp/ref_sweep/points/shard-$i-of-5.json" "$tmp/resub/shards/"; done
 "$bin" sweep "$grids/tiny_grid.yaml" --slurm --dry-run --shards 5 --resume "$tmp/resub" >"$tmp/o" 2>"$tmp/e"; rc=$?
-[[ $rc == 0 ]] && grep -qx '#SBATCH --array=1,3' "$tmp/o" && grep -qF -- '--shard "${SLURM_ARRAY_TASK_ID}/5"' "$tmp/o" &&
-  ok "--slurm --resume submits only the tasks whose shards are missing (1,3 of 5)" ||
+[[ $rc == 0 ]] && grep -qx '#SBATCH --array=1,3' "$tmp/o" &&
+  grep -qF -- "--shard \"\${SLURM_ARRAY_TASK_ID}/5\" --resume '$tmp/resub/shards'" "$tmp/o" &&
+  ok "--slurm --resume submits only the tasks whose shards are missing (1,3 of 5), each with --resume" ||
   { bad "--slurm --resume --dry-run (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
 "$bin" sweep "$grids/tiny_grid.yaml" --slurm --dry-run --shards 4 --resume "$tmp/resub" >"$tmp/o" 2>"$tmp/e"; rc=$?
 [[ $rc == 2 && $(wc -l <"$tmp/e") == 1 ]] && grep -q 'shard-[0-9]-of-5.json: a shard of 5, not of --shards 4' "$tmp/e" &&

@@ -85,8 +85,8 @@ std::string sbatchScript(const SlurmJob& job) {
     << "exec " << shellQuote(job.executable) << " --models " << shellQuote(job.models_dir)
     << " --scenarios " << shellQuote(job.scenarios_dir) << " sweep " << shellQuote(job.grid_path)
     << " --yes --jobs \"${SLURM_CPUS_PER_TASK:-1}\" \\\n"
-    << "  --shard \"${SLURM_ARRAY_TASK_ID}/" << job.shards << "\" --out "
-    << shellQuote(shardsDir(job)) << "\n";
+    << "  --shard \"${SLURM_ARRAY_TASK_ID}/" << job.shards << "\" "
+    << (job.resume ? "--resume " : "--out ") << shellQuote(shardsDir(job)) << "\n";
   return s.str();
 }
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <regex>
+#include <set>
 
 #include "../phase_metrics_json.hpp"
 #include "aerobull/scenarios/outputs.hpp"
@@ -277,32 +278,82 @@ void writePointRecord(const std::string& dir, const SweepHeader& header, const P
                       shardJson(record));
 }
 
+namespace {
+
+// one record file, checked against the sweep that reads it
+PointResult loadPointRecord(const fs::path& f, const SweepHeader& header) {
+  Shard record = loadShard(f.string());
+  requireSameSweep(f.string(), header, record.header);
+  if (record.shards != header.points_total || record.points.size() != 1 ||
+      record.points.front().index != record.shard ||
+      f.filename() != shardFileName(record.shard, record.shards)) {
+    throw MergeError({f.string() + ": not a point record (allowed: one point, shard-I-of-N.json "
+                                   "with I its index and N the grid's point count)"});
+  }
+  return std::move(record.points.front());
+}
+
+// the temporary file writeFileAtomically writes a record under; m[1] is the record's name
+const std::regex& temporaryRecordName() {
+  static const std::regex kTemporary(R"(\.(shard-\d+-of-\d+\.json)\.tmp\d+)");
+  return kTemporary;
+}
+
+void removePointRecordTemporaries(const std::string& dir, int points_total,
+                                  const std::vector<int>& indices) {
+  std::set<std::string> names;
+  for (int i : indices) names.insert(shardFileName(i, points_total));
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (std::regex_match(file, m, temporaryRecordName()) && names.count(m[1]) > 0) {
+      fs::remove(e.path(), ec);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header) {
   static const std::regex kName(R"(shard-\d+-of-\d+\.json)");
-  static const std::regex kTemporary(R"(\.shard-\d+-of-\d+\.json\.tmp\d+)");
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (std::regex_match(name, kName)) files.push_back(e.path());
-    if (std::regex_match(name, kTemporary)) fs::remove(e.path(), ec);
+    if (std::regex_match(name, temporaryRecordName())) fs::remove(e.path(), ec);
   }
   std::sort(files.begin(), files.end());
   std::map<int, PointResult> by_index;
   for (const fs::path& f : files) {
-    Shard record = loadShard(f.string());
-    requireSameSweep(f.string(), header, record.header);
-    if (record.shards != header.points_total || record.points.size() != 1 ||
-        record.points.front().index != record.shard ||
-        f.filename() != shardFileName(record.shard, record.shards)) {
-      throw MergeError({f.string() + ": not a point record (allowed: one point, shard-I-of-N.json "
-                                     "with I its index and N the grid's point count)"});
-    }
-    by_index[record.shard] = std::move(record.points.front());
+    PointResult point = loadPointRecord(f, header);
+    by_index[point.index] = std::move(point);
   }
   std::vector<PointResult> out;
   for (auto& [index, point] : by_index) out.push_back(std::move(point));
   return out;
+}
+
+std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header,
+                                          const std::vector<int>& indices) {
+  std::vector<int> sorted = indices;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<PointResult> out;
+  for (int i : sorted) {
+    const fs::path f = fs::path(dir) / shardFileName(i, header.points_total);
+    std::error_code ec;
+    if (fs::is_regular_file(f, ec)) out.push_back(loadPointRecord(f, header));
+  }
+  // the temporary files of these records only: a SIGKILL left them, no other shard writes them
+  removePointRecordTemporaries(dir, header.points_total, sorted);
+  return out;
+}
+
+void removePointRecords(const std::string& dir, int points_total, const std::vector<int>& indices) {
+  std::error_code ec;
+  for (int i : indices) fs::remove(fs::path(dir) / shardFileName(i, points_total), ec);
+  removePointRecordTemporaries(dir, points_total, indices);
 }
 
 }  // namespace aerobull::scenarios::sweep

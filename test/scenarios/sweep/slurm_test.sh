@@ -97,7 +97,7 @@ start=$(date +%s.%N)
   --out "$tmp/slurm" >"$tmp/o" 2>"$tmp/e"; rc=$?
 echo "slurm sweep took $(echo "$(date +%s.%N) - $start" | bc) s"
 [[ $rc == 0 ]] && ok "--slurm --wait exits 0" || { bad "--slurm --wait exit $rc"; cat "$tmp/o" "$tmp/e"; }
-[[ $(ls "$tmp/slurm/shards" 2>/dev/null | wc -l) == 3 ]] && ok "three array tasks left their shards" \
+[[ $(ls "$tmp/slurm/shards" 2>/dev/null | grep -c '^shard-') == 3 ]] && ok "three array tasks left their shards" \
   || bad "shards: $(ls "$tmp/slurm/shards" 2>&1)"
 "$bin" sweep "$data/tiny_grid.yaml" --jobs 2 --no-plots --out "$tmp/local" >/dev/null 2>&1
 cmp -s "$tmp/slurm/sweep.csv" "$tmp/local/sweep.csv" && ok "Slurm sweep.csv byte-identical to local" \
@@ -106,12 +106,18 @@ cmp -s "$tmp/slurm/sweep.json" "$tmp/local/sweep.json" && ok "Slurm sweep.json b
   || bad "Slurm sweep.json differs from local"
 [[ -s $tmp/slurm/force_map.png ]] && ok "maps written after the merge" || bad "no maps"
 
-# a task that left no shard (as a failed one): --resume resubmits it alone, then merges
-rm "$tmp/slurm/shards/shard-1-of-3.json" "$tmp/slurm/sweep.csv"
+[[ $(ls "$tmp/slurm/shards/points" 2>/dev/null | wc -l) == 5 ]] && ok "the tasks left one record per point in shards/points/" \
+  || bad "point records: $(ls "$tmp/slurm/shards/points" 2>&1)"
+
+# a task that left no shard, but one of its two points' records (as one the time limit ended):
+# --resume resubmits it alone, it runs only the missing point, then the shards merge
+rm "$tmp/slurm/shards/shard-1-of-3.json" "$tmp/slurm/shards/points/shard-4-of-5.json" "$tmp/slurm/sweep.csv"
 "$bin" sweep "$data/tiny_grid.yaml" --slurm --wait --shards 3 --time 00:05:00 --partition test \
   --resume "$tmp/slurm" >"$tmp/o" 2>"$tmp/e"; rc=$?
 [[ $rc == 0 ]] && grep -q 'the 1 of 3 array tasks' "$tmp/o" && cmp -s "$tmp/slurm/sweep.csv" "$tmp/local/sweep.csv" \
   && ok "--resume resubmits only the missing task; sweep.csv byte-identical" || { bad "--resume (rc $rc)"; cat "$tmp/o" "$tmp/e"; }
+grep -qF '1 points on 1 jobs' "$tmp/slurm/slurm/task-1.log" && grep -qF '(1 kept from the earlier run)' "$tmp/slurm/slurm/task-1.log" \
+  && ok "the resubmitted task ran only the point its records lacked" || { bad "resubmitted task's log"; cat "$tmp/slurm/slurm/task-1.log"; }
 
 # a task that cannot run (its scene does not compile where the tasks look): named with its log
 mkdir -p "$tmp/badmodels/scenes"

@@ -56,7 +56,7 @@ for i in 0 1 2; do
   "$bin" sweep "$data/tiny_grid.yaml" --shard "$i/3" --jobs 1 --out "$tmp/shards" >/dev/null 2>"$tmp/e" \
     || { bad "shard $i/3"; cat "$tmp/e"; }
 done
-[[ $(ls "$tmp/shards" | wc -l) == 3 ]] && ok "three shard files" || bad "shard files: $(ls "$tmp/shards")"
+[[ $(ls "$tmp/shards" | grep -c "^shard-") == 3 && $(ls "$tmp/shards/points" | wc -l) == 5 ]] && ok "three shard files, a record per point in points/" || bad "shard files: $(ls "$tmp/shards")"
 "$bin" sweep merge "$tmp/shards" --out "$tmp/merged" --no-plots >"$tmp/o" 2>"$tmp/e"; rc=$?
 [[ $rc == 0 ]] && ok "merge exits 0" || { bad "merge exit $rc"; cat "$tmp/e"; }
 cmp -s "$tmp/merged/sweep.csv" "$tmp/j2/sweep.csv" && ok "merged sweep.csv byte-identical to one run" \

@@ -258,10 +258,14 @@ TEST(SlurmScript, OneArrayTaskPerShardMappedToShardFlag) {
         "exec '/opt/aero bull/aerobull' --models '/m' --scenarios '/s' sweep '/g/it'\\''s.yaml'"}) {
     EXPECT_NE(s.find(line), std::string::npos) << "missing: " << line << "\nin:\n" << s;
   }
-  // resubmitting the tasks whose shards are missing: still shards of 8
+  // resubmitting the tasks whose shards are missing: still shards of 8, each resuming from the
+  // records of the points its first attempt finished
   job.tasks = {1, 6};
+  job.resume = true;
   EXPECT_NE(sbatchScript(job).find("#SBATCH --array=1,6\n"), std::string::npos);
-  EXPECT_NE(sbatchScript(job).find("--shard \"${SLURM_ARRAY_TASK_ID}/8\""), std::string::npos);
+  EXPECT_NE(sbatchScript(job).find("--shard \"${SLURM_ARRAY_TASK_ID}/8\" --resume '/o/shards'\n"),
+            std::string::npos)
+      << sbatchScript(job);
   job.partition.clear();
   job.time.clear();
   EXPECT_EQ(sbatchScript(job).find("--partition"), std::string::npos);

@@ -27,6 +27,9 @@ struct SlurmJob {
   int shards = 1;  ///< array tasks
   /// The tasks to submit (those whose shard is missing, for --resume); empty: 0 .. shards - 1.
   std::vector<int> tasks;
+  /// The tasks run with --resume: each computes only the points missing from the records its
+  /// earlier attempt left in shards/points/ (a resubmission after a failure or a time limit).
+  bool resume = false;
   int cpus_per_task = 1;  ///< each task runs --jobs SLURM_CPUS_PER_TASK
   std::string partition;  ///< empty: the cluster's default
   std::string time;       ///< per task, sbatch --time syntax; empty: the partition's default
@@ -42,7 +45,8 @@ std::string shellQuote(const std::string& text);
 
 /// The sbatch script: #SBATCH lines (array 0..shards-1 or the listed tasks, output, cpus,
 /// partition, time), then the task's aerobull command with --shard ${SLURM_ARRAY_TASK_ID}/N
-/// (N written out: an array of a few resubmitted tasks still runs shards of N).
+/// (N written out: an array of a few resubmitted tasks still runs shards of N) and --out
+/// shards/ (--resume shards/ with job.resume).
 std::string sbatchScript(const SlurmJob& job);
 
 /// Submits script_path with `sbatch --parsable`; returns the job id. Throws SlurmError when

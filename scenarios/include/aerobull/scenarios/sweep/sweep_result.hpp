@@ -95,8 +95,8 @@ SweepResults mergeShards(const std::vector<Shard>& shards, const std::vector<std
 /// be resumed.
 void requireSameSweep(const std::string& file, const SweepHeader& grid, const SweepHeader& record);
 
-/// A local sweep keeps each finished point as a record in this folder of its output folder, so
-/// that `--resume` computes only the points that are missing.
+/// A local sweep (whole grid or one --shard) keeps each finished point as a record in this
+/// folder of its output folder, so that `--resume` computes only the points that are missing.
 inline constexpr const char* kPointRecordsFolder = "points";
 /// Writes one finished point atomically as its own shard: shard `index` of `points_total`
 /// (shard-I-of-N.json, so `sweep merge` reads a full folder of records too).
@@ -105,5 +105,12 @@ void writePointRecord(const std::string& dir, const SweepHeader& header, const P
 /// files of records a SIGKILL interrupted. Throws MergeError in one line naming the file and
 /// what differs when a record was made by another sweep than `header`'s, or is malformed.
 std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header);
+/// The same for the records of the points `indices` only (one shard's): the other files in
+/// `dir`, which other shards of the sweep may be writing now, are neither read nor removed.
+std::vector<PointResult> loadPointRecords(const std::string& dir, const SweepHeader& header,
+                                          const std::vector<int>& indices);
+/// Removes the records of the points `indices` (and their temporary files) from `dir`: one
+/// shard starting from zero, in a folder other shards share.
+void removePointRecords(const std::string& dir, int points_total, const std::vector<int>& indices);
 
 }  // namespace aerobull::scenarios::sweep

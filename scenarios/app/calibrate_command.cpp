@@ -69,6 +69,14 @@ std::string commandLine(const CalibrateArgs& a, const std::string& out, int max_
 }
 
 int calibrate(const Paths& paths, const CalibrateArgs& args) {
+  // the same line the scenario and grid readers give (yaml_diagnostics.hpp), before the reader
+  // sees a folder as an empty document
+  std::error_code ignored;
+  if (std::filesystem::is_directory(args.file, ignored)) {
+    std::cerr << args.file
+              << ":0: (file): is a directory, not a calibration file (allowed: a YAML file)\n";
+    return kExitInvalidInput;
+  }
   Calibration c;
   try {
     c = loadCalibration(args.file, paths.scenarios_dir, paths.models_dir);
@@ -149,7 +157,8 @@ CommandRunner registerCalibrateCommand(CLI::App& app, const Paths& paths) {
       "fit scalar sweep parameters to per-phase targets (NLopt BOBYQA/Sbplx, scenarios run in "
       "parallel); exit 1 when the fitted model has an unstable run");
   cmd->add_option("file", args->file, "calibration file (README, \"Calibration\")")->required();
-  cmd->add_option("--out", args->out_dir, "output folder (default out/calibration/<name>)");
+  cmd->add_option("--out", args->out_dir, "output folder (default out/calibration/<name>)")
+      ->check(nonEmptyPath());
   cmd->add_option("--jobs,-j", args->jobs, "worker threads (default: the core count)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--max-evals", args->max_evals, "evaluations at most (default: the file's)")

@@ -5,15 +5,21 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #ifdef AEROBULL_WITH_RENDER
 #include "aerobull/render/camera_spec.hpp"
+#include "aerobull/render/error.hpp"
 #endif
 
 namespace aerobull::app {
@@ -27,17 +33,86 @@ inline const char* cameraOptionHelp() {
 #endif
 }
 
+#ifdef AEROBULL_WITH_RENDER
+/// A --camera value that does not parse, or names a camera or body the model lacks: invalid
+/// input (exit 2), though the names can be checked only once the model is compiled.
+class BadCamera : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Checks every view of a --camera value against model `m` (render/camera_spec.hpp).
+/// @throws BadCamera with the renderer's one-line message.
+inline void requireCameras(const mjModel* m, const std::string& camera) {
+  try {
+    for (const render::CameraSpec& spec : render::parseCameraViews(camera)) {
+      render::resolveCamera(m, spec);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw BadCamera(e.what());
+  } catch (const render::RenderError& e) {
+    throw BadCamera(std::string("--camera: ") + e.what());
+  }
+}
+#endif
+
 /// Checks --seed / --seeds: a whole number 0 .. 2^64 - 1. CLI11 reads "-1" into an unsigned
-/// as 2^64 - 1 (strtoull wraps), so anything but digits is refused before the conversion.
+/// as 2^64 - 1 (strtoull wraps) and saturates a larger number to it, so anything but digits,
+/// and any number above 2^64 - 1, is refused before the conversion.
 inline const CLI::Validator& seedValidator() {
   static const CLI::Validator validator(
       [](std::string& text) -> std::string {
+        static const std::string kMax = "18446744073709551615";
         if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
-          return "seed " + text + " is not a whole number (allowed: 0 .. 18446744073709551615)";
+          return "seed " + text + " is not a whole number (allowed: 0 .. " + kMax + ")";
+        }
+        const std::string digits = text.substr(std::min(text.find_first_not_of('0'), text.size()));
+        if (digits.size() > kMax.size() || (digits.size() == kMax.size() && digits > kMax)) {
+          return "seed " + text + " is too large (allowed: 0 .. " + kMax + ")";
         }
         return "";
       },
       "SEED", "seed");
+  return validator;
+}
+
+/// Checks a number option: finite and in [lo, hi] (lo excluded when `lo_open`), with a message
+/// naming the value and the range in the option's unit. CLI::Range lets NaN through (every
+/// comparison with it is false) and prints infinity's bound as 309 digits.
+inline CLI::Validator finiteIn(double lo, double hi, const std::string& unit,
+                               bool lo_open = false) {
+  const auto bound = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  const std::string in_unit = unit.empty() ? "" : " " + unit;
+  const std::string range =
+      std::isinf(hi) ? (lo_open ? "> " : ">= ") + bound(lo) + in_unit
+                     : (lo_open ? "(" : "[") + bound(lo) + ", " + bound(hi) + "]" + in_unit;
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
+          return text + " is not a finite number (allowed: " + range + ")";
+        }
+        if (v < lo || (lo_open && v == lo) || v > hi) {
+          return text + " is out of range (allowed: " + range + ")";
+        }
+        return "";
+      },
+      "NUMBER", "finite number");
+}
+
+/// Checks a path option that must not be empty ("--out ''" would otherwise mean the default,
+/// or the current folder, silently).
+inline const CLI::Validator& nonEmptyPath() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "empty (allowed: a path)" : "";
+      },
+      "PATH", "path");
   return validator;
 }
 

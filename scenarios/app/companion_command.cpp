@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,12 @@ int runCompanion(const Paths& paths, const CompanionArgs& args) {
     for (const auto& m : e.messages()) std::cerr << m << "\n";
     return kExitInvalidInput;
   }
+  const double plate_max_m = scenario.controller.vehicle.plate_limit_m;
+  if (args.plate_m && !(*args.plate_m >= 0.0 && *args.plate_m <= plate_max_m)) {
+    std::cerr << "--plate-m: " << *args.plate_m << " is outside the plate's travel (allowed: 0 .. "
+              << plate_max_m << " m)\n";
+    return kExitInvalidInput;
+  }
   scenarios::sitl::CompanionOptions options;
   options.domain_id = args.domain_id;
   options.rate_Hz = args.rate_Hz;
@@ -111,10 +118,11 @@ CommandRunner registerCompanionCommand(CLI::App& app, const Paths& paths) {
       ->required();
   cmd->add_option("--duration-s", args->duration_s,
                   "wall-clock length of the run [s] (default: the scenario's duration)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(0.0, std::numeric_limits<double>::infinity(), "s", true));
   cmd->add_option("--plate-m", args->plate_m, "plate target for the whole run [m]");
+  // at 1 Hz or faster a signal is seen within a second (the loop checks once per cycle)
   cmd->add_option("--rate-hz", args->rate_Hz, "loop rate [Hz] (default 250)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(1.0, 1000.0, "Hz"));
   cmd->add_flag("--hover", args->hover, "hold the initial pose instead of flying the phases");
   cmd->add_flag("--no-realtime", args->no_realtime, "do not ask for SCHED_FIFO / mlockall");
   return [cmd, args, &paths] { return *cmd ? runCompanion(paths, *args) : -1; };

@@ -2,6 +2,7 @@
 // `aerobull model convert-meshes SRC_DIR --out DIR`: keeping the vehicle's URDF and MJCF
 // consistent, and bringing URDFs and CAD meshes into MuJoCo 2.2 (models/tools, urdfdom + assimp).
 // Without the model tools the subcommands do not exist.
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -31,8 +32,21 @@ namespace {
 /// The package the shipped URDF's meshes live in (package://aerobull_models/meshes/...).
 constexpr const char* kShippedPackage = "aerobull_models";
 
+// a folder given as a model file: the readers would say "no such file"
+bool refuseDirectory(const char* command, const std::string& path, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) return false;
+  std::cerr << "aerobull model " << command << ": " << path << ": is a directory, not " << what
+            << "\n";
+  return true;
+}
+
 int checkModels(const std::string& urdf_path, const std::string& mjcf_path) {
   using namespace model_tools;
+  if (refuseDirectory("check", urdf_path, "a URDF file") ||
+      refuseDirectory("check", mjcf_path, "an MJCF file")) {
+    return kExitInvalidInput;
+  }
   try {
     const urdf::ModelInterfaceSharedPtr urdf = readUrdf(urdf_path);
     sim::ModelPtr mjcf;
@@ -70,6 +84,7 @@ struct ImportArgs {
 
 int importModel(const Paths& paths, const ImportArgs& args) {
   using namespace model_tools;
+  if (refuseDirectory("import", args.urdf, "a URDF file")) return kExitInvalidInput;
   ImportOptions options;
   options.urdf_path = args.urdf;
   options.out_dir = args.out;
@@ -80,6 +95,12 @@ int importModel(const Paths& paths, const ImportArgs& args) {
     const std::size_t eq = mapping.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == mapping.size()) {
       std::cerr << "aerobull model import: --package " << mapping << ": expected NAME=DIR\n";
+      return kExitInvalidInput;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_directory(mapping.substr(eq + 1), ec)) {
+      std::cerr << "aerobull model import: --package " << mapping << ": " << mapping.substr(eq + 1)
+                << " is not a folder (allowed: NAME=DIR with DIR an existing folder)\n";
       return kExitInvalidInput;
     }
     options.search.packages[mapping.substr(0, eq)] = mapping.substr(eq + 1);
@@ -150,7 +171,9 @@ CommandRunner registerModelCommands(CLI::App& app, const Paths& paths) {
       "convert a URDF and its meshes into an MJCF MuJoCo 2.2 loads (DIR/NAME.xml, "
       "DIR/meshes/*.obj)");
   import->add_option("urdf", state->import.urdf, "URDF file")->required();
-  import->add_option("--out", state->import.out, "output folder (written atomically)")->required();
+  import->add_option("--out", state->import.out, "output folder (written atomically)")
+      ->required()
+      ->check(nonEmptyPath());
   import->add_option("--package", state->import.packages,
                      "NAME=DIR: where package://NAME/ points (repeatable; aerobull_models is the "
                      "models folder by default)");

@@ -1,4 +1,6 @@
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "aerobull/scenarios/runner.hpp"
@@ -38,22 +40,39 @@ int renderCommand(const Paths& paths, const std::string& arg, double at_s, const
               << scenario.duration_s() << "] s)\n";
     return kExitInvalidInput;
   }
+  if (std::filesystem::is_directory(png)) {
+    std::cerr << "--png: " << png << " is a directory (allowed: a PNG file path)\n";
+    return kExitInvalidInput;
+  }
   render::RenderSettings settings;
   settings.width = width;
   settings.height = height;
-  settings.setViews(camera);
-  bool written = false;
+  try {
+    settings.setViews(camera);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+  bool written = false, cameras_checked = false;
   scenarios::RunOptions options;
   options.stop_after_s = at_s;
   options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
                          const std::string& phase) {
+    // the camera names need the compiled model: checked at the first step
+    if (!cameras_checked) requireCameras(plant.model(), camera);
+    cameras_checked = true;
     if (written || s.time_s + 1e-9 < at_s) return;
     const render::Overlay overlay =
         render::makeScenarioOverlay(phase, s.delta_p_m, s.plate_m, s.force_N);
     render::renderStillToPng(plant.model(), plant.data(), settings, png, &overlay);
     written = true;
   };
-  scenarios::runScenario(scenario, options);
+  try {
+    scenarios::runScenario(scenario, options);
+  } catch (const BadCamera& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInvalidInput;
+  }
   if (!written) {
     std::cerr << "aerobull render: the run ended before " << at_s << " s (see aerobull run)\n";
     return kExitUnstable;
@@ -71,8 +90,8 @@ CommandRunner registerRenderCommand(CLI::App& app, const Paths& paths) {
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
   cmd->add_option("--at", args->at_s, "simulation time of the still [s]")
       ->required()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--png", args->png, "PNG file to write")->required();
+      ->check(finiteIn(0.0, std::numeric_limits<double>::infinity(), "s"));
+  cmd->add_option("--png", args->png, "PNG file to write")->required()->check(nonEmptyPath());
   cmd->add_option("--width", args->width, "[px]")->check(CLI::Range(16, 1920));
   cmd->add_option("--height", args->height, "[px]")->check(CLI::Range(16, 1080));
   cmd->add_option("--camera", args->camera, cameraOptionHelp());

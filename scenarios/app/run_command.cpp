@@ -88,6 +88,12 @@ int listCommand(const Paths& paths) {
     if (e.path().extension() == ".yaml") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    std::cerr << paths.scenarios_dir
+              << ": no scenario files (*.yaml) here (allowed: --scenarios FOLDER with the shipped "
+                 "scenarios)\n";
+    return kExitInvalidInput;
+  }
   for (const fs::path& f : files) {
     try {
       const Scenario s = scenarios::loadScenario(f.string(), paths.models_dir);
@@ -122,6 +128,15 @@ int runCommand(const Paths& paths, const RunArgs& args) {
   if (!loadOrReport(paths, args.scenario, scenario)) return kExitInvalidInput;
   if (args.seed) scenario.seed = *args.seed;
   const std::string out = args.out_dir.empty() ? "out/" + scenario.name : args.out_dir;
+  // found before the run, not when its outputs are moved into place
+  if (fs::exists(out) && !fs::is_directory(out)) {
+    std::cerr << out << ": cannot create or write the output folder (it is a file)\n";
+    return kExitCouldNotRun;
+  }
+  if (!args.video.empty() && fs::is_directory(args.video)) {
+    std::cerr << "--video: " << args.video << " is a directory (allowed: an MP4 file path)\n";
+    return kExitInvalidInput;
+  }
   // before the stage exists: a signal from here on ends the run with the stage removed
   const InterruptHandlers interrupt_handlers;
   // the outputs appear in `out` only once all of them are complete (staged_output.hpp); a video
@@ -162,6 +177,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
       // the renderer's start-up (~1 s) cannot be interrupted: none once the run is to stop
       if (interrupted()) return;
       if (!video) {
+        requireCameras(plant.model(), args.camera);
         render::VideoSettings vs;
         vs.output_path = args.video;
         vs.frames_dir = args.frames_dir;
@@ -197,7 +213,14 @@ int runCommand(const Paths& paths, const RunArgs& args) {
       video_written = true;
     }
 #endif
-  } catch (const std::exception& e) {
+  }
+#ifdef AEROBULL_WITH_RENDER
+  catch (const BadCamera& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+#endif
+  catch (const std::exception& e) {
     if (!interrupted()) {
       std::cerr << "aerobull run: " << e.what() << "\n";
       return kExitCouldNotRun;
@@ -263,6 +286,20 @@ int goldenCommand(const Paths& paths, const std::string& arg, const std::string&
                   const std::vector<std::uint64_t>& seeds, bool progress) {
   Scenario scenario;
   if (!loadOrReport(paths, arg, scenario)) return kExitInvalidInput;
+  // before the runs, not after them
+  if (fs::is_directory(out)) {
+    std::cerr << "--out: " << out << " is a directory (allowed: a golden file path)\n";
+    return kExitInvalidInput;
+  }
+  // the band comes from the seeds' scatter: a seed twice is a run counted twice
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (seeds[i] == seeds[k]) {
+        std::cerr << "--seeds: " << seeds[i] << " is given twice (allowed: distinct seeds)\n";
+        return kExitInvalidInput;
+      }
+    }
+  }
   std::vector<scenarios::RunRecord> runs;
   for (std::uint64_t seed : seeds) {
     scenarios::RunOptions options;
@@ -314,18 +351,22 @@ CommandRunner registerRunCommand(CLI::App& app, const Paths& paths) {
   auto run = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "run a scenario (default: case1) and write its outputs");
   cmd->add_option("scenario", run->scenario, "scenario file, or a shipped name (aerobull list)");
-  cmd->add_option("--out", run->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--out", run->out_dir, "output folder (default out/<scenario name>)")
+      ->check(nonEmptyPath());
   cmd->add_option("--seed", run->seed, "noise seed (default: the scenario's)")
       ->check(seedValidator());
-  cmd->add_option("--video", run->video, "also write an H.264 MP4 of the run");
+  auto* video = cmd->add_option("--video", run->video, "also write an H.264 MP4 of the run")
+                    ->check(nonEmptyPath());
   cmd->add_option("--width", run->width, "video width [px]")->check(CLI::Range(16, 1920));
   cmd->add_option("--height", run->height, "video height [px]")->check(CLI::Range(16, 1080));
   cmd->add_option("--fps", run->fps, "video frames per second")->check(CLI::Range(1, 120));
   cmd->add_option("--speed", run->speed,
                   "sim seconds per video second (8: an 8x time-lapse, fps/8 frames per sim s)")
-      ->check(CLI::Range(0.1, 100.0));
+      ->check(finiteIn(0.1, 100.0, ""));
   cmd->add_option("--camera", run->camera, cameraOptionHelp());
-  cmd->add_option("--frames", run->frames_dir, "also write every video frame as PNG here");
+  cmd->add_option("--frames", run->frames_dir, "also write every video frame as PNG here")
+      ->check(nonEmptyPath())
+      ->needs(video);
   cmd->add_flag("!--no-shadows", run->shadows, "video without shadows (faster)");
   cmd->add_option("--multisamples", run->multisamples, "video MSAA samples, 0 = off (faster)")
       ->check(CLI::Range(0, 16));
@@ -344,7 +385,8 @@ CommandRunner registerCheckCommand(CLI::App& app, const Paths& paths) {
   auto* cmd = app.add_subcommand(
       "check", "run a scenario and compare its per-phase metrics with a golden file");
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
-  cmd->add_option("--golden", args->golden, "golden file (default scenarios/golden/<name>.json)");
+  cmd->add_option("--golden", args->golden, "golden file (default scenarios/golden/<name>.json)")
+      ->check(nonEmptyPath());
   cmd->add_option("--seed", args->seed, "noise seed (default: the scenario's)")
       ->check(seedValidator());
   cmd->add_flag("--progress", args->progress, "progress line on stderr");
@@ -363,7 +405,7 @@ CommandRunner registerGoldenCommand(CLI::App& app, const Paths& paths) {
   auto* cmd = app.add_subcommand(
       "golden", "regenerate a golden file from runs over several seeds (band from their scatter)");
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
-  cmd->add_option("--out", args->out, "golden file to write")->required();
+  cmd->add_option("--out", args->out, "golden file to write")->required()->check(nonEmptyPath());
   cmd->add_option("--seeds", args->seeds, "seeds to run")->delimiter(',')->check(seedValidator());
   cmd->add_flag("--progress", args->progress, "progress line on stderr");
   return [cmd, args, &paths] {

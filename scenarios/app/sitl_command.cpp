@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -199,20 +200,23 @@ CommandRunner registerSitlCommand(CLI::App& app, const Paths& paths) {
   cmd->add_option("scenario", args->scenario, "scenario file or shipped name")->required();
   cmd->add_option("--duration-s", args->duration_s,
                   "wall-clock length of the run [s] (default: the scenario's duration)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(0.0, std::numeric_limits<double>::infinity(), "s", true));
   cmd->add_option("--plate-m", args->plate_m,
                   "plate target for the whole run [m] (default: the phases'); the lead screw "
                   "moves about 1 mm/s");
+  // at 1 Hz or faster a signal is seen within a second (the loop checks once per cycle)
   cmd->add_option("--rate-hz", args->rate_Hz, "loop rate [Hz] (default 250, the paper's)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(1.0, 1000.0, "Hz"));
   cmd->add_flag("--hover", args->hover, "hold the initial pose instead of flying the phases");
   cmd->add_flag("--no-realtime", args->no_realtime,
                 "do not ask for SCHED_FIFO / mlockall (normal priority)");
-  cmd->add_flag("--dds", args->dds,
-                "be the PX4 stand-in of a two-process SITL: plant, servo emulators (their ptys "
-                "printed) and PX4's DDS topics; the loop runs in `aerobull companion --dds`");
+  auto* dds =
+      cmd->add_flag("--dds", args->dds,
+                    "be the PX4 stand-in of a two-process SITL: plant, servo emulators (their ptys "
+                    "printed) and PX4's DDS topics; the loop runs in `aerobull companion --dds`");
   cmd->add_option("--domain-id", args->domain_id, "DDS domain id with --dds (default 0, PX4's)")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, 232))
+      ->needs(dds);
   return [cmd, args, &paths] { return *cmd ? runSitl(paths, *args) : -1; };
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -52,9 +53,10 @@ int stability(const Paths& paths, const StabilityArgs& args) {
       target_s = scenarios::stability::settledPoint_s(loop, phase);
     } else if (args.at_s) {
       target_s = *args.at_s;
-      if (!(target_s >= 0.0) ||
-          target_s >= loop.phaseStart_s(static_cast<int>(loop.scenario().phases.size()))) {
-        std::cerr << "aerobull stability: --at must lie within the scenario's duration\n";
+      const double end_s = loop.phaseStart_s(static_cast<int>(loop.scenario().phases.size()));
+      if (!(target_s >= 0.0) || target_s >= end_s) {
+        std::cerr << "--at: " << target_s << " s is not within the scenario (allowed: [0, " << end_s
+                  << ") s)\n";
         return kExitInvalidInput;
       }
     } else {
@@ -157,12 +159,12 @@ CommandRunner registerStabilityCommand(CLI::App& app, const Paths& paths) {
                                 "phase whose settled point (start + settle_s) to linearize at");
   cmd->add_option("--at", args->at_s, "sim time of the linearization point [s]")
       ->excludes(phase)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteIn(0.0, std::numeric_limits<double>::infinity(), "s"));
   cmd->add_option("--seed", args->seed, "noise seed of the run up to the point")
       ->check(seedValidator());
   cmd->add_option("--step-scale", args->step_scale,
                   "multiplies the finite-difference steps (default 1: 1e-6 m, rad; 1e-5 m/s)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(1e-3, 1e3, ""));
   cmd->add_option("--components", args->top_components, "dominant states named per mode")
       ->check(CLI::Range(1, 20));
   cmd->add_option("--modes", args->max_modes, "print only the N least-damped modes")

@@ -2,9 +2,65 @@
 // is in sweep_local.cpp and sweep_slurm.cpp.
 #include "sweep_command.hpp"
 
+#include <cstdio>
 #include <memory>
+#include <regex>
 
 namespace aerobull::app {
+namespace {
+
+// a value as one line of a message: control characters (a newline that would start another
+// #SBATCH line) written as \n, \t or \xHH
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+// sbatch's partition names: letters, digits, '_', '-', '.', a comma-separated list of them
+const CLI::Validator& slurmPartitionValidator() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        static const std::regex kPartitions(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
+        return std::regex_match(text, kPartitions)
+                   ? ""
+                   : "'" + oneLine(text) +
+                         "' is not a partition name (allowed: letters, digits, _ - ., "
+                         "comma-separated)";
+      },
+      "PARTITION", "partition");
+  return validator;
+}
+
+// sbatch --time: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS, or UNLIMITED / INFINITE
+const CLI::Validator& slurmTimeValidator() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        static const std::regex kTime(
+            R"(\d+|\d+:\d+|\d+:\d+:\d+|\d+-\d+|\d+-\d+:\d+|\d+-\d+:\d+:\d+|UNLIMITED|INFINITE)");
+        return std::regex_match(text, kTime)
+                   ? ""
+                   : "'" + oneLine(text) +
+                         "' is not a Slurm time (allowed: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, "
+                         "D-HH:MM:SS, UNLIMITED)";
+      },
+      "TIME", "Slurm time");
+  return validator;
+}
+
+}  // namespace
 
 CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
   auto args = std::make_shared<SweepArgs>();
@@ -13,7 +69,8 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       "run a grid of pushing scenarios (force and stability maps) on all cores, as shards, or "
       "as a Slurm job array; exit 0 when every point ran (unstable points are results)");
   sweep->add_option("grid", args->grid, "grid file (scenarios/sweeps/README.md)");
-  sweep->add_option("--out", args->out_dir, "output folder (default out/sweeps/<grid name>)");
+  sweep->add_option("--out", args->out_dir, "output folder (default out/sweeps/<grid name>)")
+      ->check(nonEmptyPath());
   sweep->add_option("--jobs,-j", args->jobs, "worker threads (default: the core count)")
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--shard", args->shard,
@@ -24,6 +81,7 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
       "its points/ records, then write the outputs (byte-identical to a run in one go); with "
       "--shard, only that shard's points; with --slurm, submit only the array tasks whose "
       "shards are missing (each resumes from its points' records)");
+  resume->check(nonEmptyPath());
   sweep->add_flag("--yes", args->yes, "run a grid of more than --max-points points");
   sweep
       ->add_option("--max-points", args->max_points,
@@ -40,9 +98,13 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
   auto* slurm = sweep->add_flag("--slurm", args->slurm,
                                 "submit as a Slurm job array (one task per shard), merge with "
                                 "--wait");
-  sweep->add_option("--partition", args->partition, "Slurm partition")->needs(slurm);
+  // both go into #SBATCH lines, which sbatch reads without a shell: nothing but their own syntax
+  sweep->add_option("--partition", args->partition, "Slurm partition (or NAME,NAME)")
+      ->needs(slurm)
+      ->check(slurmPartitionValidator());
   sweep->add_option("--time", args->time, "Slurm time limit per task (sbatch --time)")
-      ->needs(slurm);
+      ->needs(slurm)
+      ->check(slurmTimeValidator());
   sweep->add_option("--shards", args->shards, "array tasks (default: min(points, 32))")
       ->check(CLI::Range(1, 100000))
       ->needs(slurm);
@@ -60,7 +122,8 @@ CommandRunner registerSweepCommands(CLI::App& app, const Paths& paths) {
   auto* merge = sweep->add_subcommand(
       "merge", "combine shard outputs (shard-I-of-N.json) into sweep.csv, sweep.json and maps");
   merge->add_option("dirs", args->merge_dirs, "folders (or files) holding the shards")->required();
-  merge->add_option("--out", args->out_dir, "output folder (default: the first folder)");
+  merge->add_option("--out", args->out_dir, "output folder (default: the first folder)")
+      ->check(nonEmptyPath());
   merge->add_flag("--no-plots", args->no_plots, "skip the PNG maps");
 
   return [sweep, merge, args, &paths] {

@@ -29,8 +29,10 @@ struct ShardSpec {
   int shard = 0, shards = 1;
 };
 
-std::optional<ShardSpec> parseShard(const std::string& text) {
-  static const std::regex kShard(R"((\d{1,6})/(\d{1,6}))");
+// --shard I/N of a grid of `points` points: N at most the point count (a shard of none would
+// be an array task that runs nothing)
+std::optional<ShardSpec> parseShard(const std::string& text, int points) {
+  static const std::regex kShard(R"((\d{1,9})/(\d{1,9}))");
   std::smatch m;
   if (!std::regex_match(text, m, kShard)) {
     std::cerr << "--shard: '" << text << "' is not I/N (allowed: I/N with 0 <= I < N)\n";
@@ -39,6 +41,11 @@ std::optional<ShardSpec> parseShard(const std::string& text) {
   ShardSpec s{std::stoi(m[1]), std::stoi(m[2])};
   if (s.shards < 1 || s.shard >= s.shards) {
     std::cerr << "--shard: " << text << ": I must be below N (allowed: I/N with 0 <= I < N)\n";
+    return std::nullopt;
+  }
+  if (s.shards > points) {
+    std::cerr << "--shard: " << text << ": N is more than the grid's " << points
+              << " points (allowed: N in 1 .. " << points << ")\n";
     return std::nullopt;
   }
   return s;
@@ -87,7 +94,7 @@ std::optional<Grid> loadSweepGrid(const Paths& paths, const SweepArgs& args) {
               << args.max_points << " (allowed: --yes to run them, or a larger --max-points)\n";
     return std::nullopt;
   }
-  if (!args.shard.empty() && !parseShard(args.shard)) return std::nullopt;
+  if (!args.shard.empty() && !parseShard(args.shard, n)) return std::nullopt;
   return grid;
 }
 
@@ -130,7 +137,9 @@ int writeSweep(const SweepResults& results, const std::string& out_dir, bool plo
 int sweepLocal(const Paths& paths, const SweepArgs& args) {
   const std::optional<Grid> grid = loadSweepGrid(paths, args);
   if (!grid) return kExitInvalidInput;
-  const ShardSpec spec = args.shard.empty() ? ShardSpec{} : *parseShard(args.shard);
+  const ShardSpec spec = args.shard.empty()
+                             ? ShardSpec{}
+                             : *parseShard(args.shard, static_cast<int>(grid->points.size()));
   const bool resume = !args.resume.empty();
   if (resume && !args.out_dir.empty() && !sameFolder(args.out_dir, args.resume)) {
     std::cerr << "--resume: " << args.resume << " is not --out " << args.out_dir

@@ -108,6 +108,11 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
                                                 : args.out_dir);
   job.job_name = grid->name;
   const int points = static_cast<int>(grid->points.size());
+  if (args.shards > points) {
+    std::cerr << "--shards: " << args.shards << " is more than the grid's " << points
+              << " points (allowed: 1 .. " << points << ")\n";
+    return kExitInvalidInput;
+  }
   job.shards = args.shards > 0 ? args.shards : std::min(points, kDefaultSlurmShards);
   job.cpus_per_task = args.cpus_per_task;
   job.partition = args.partition;

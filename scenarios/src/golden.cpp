@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -122,6 +123,11 @@ std::string goldenJson(const Golden& golden) {
 }
 
 Golden loadGolden(const std::string& path) {
+  // a folder opens as a stream and fails at the first read with the library's words
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw std::runtime_error(path + ": is a directory, not a golden file (allowed: a JSON file)");
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the golden file");
   nlohmann::json j;

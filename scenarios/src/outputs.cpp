@@ -86,8 +86,9 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   std::error_code ec;
   fs::rename(tmp, final_path, ec);
   if (ec) {
+    const std::string why = ec.message();  // before remove() reuses ec
     fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename into place: " + ec.message());
+    throw std::runtime_error(path + ": cannot rename into place: " + why);
   }
 }
 

@@ -64,6 +64,26 @@ magic=$(head -c 8 "$tmp/still.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')
 [[ $rc != 0 && ! -e $tmp/bad.png ]] && grep -q "nosuch.*valid --camera values: .*tracking" "$tmp/e" &&
   ok "unknown second view: refused with the valid names (exit $rc)" || { bad "unknown view exit $rc"; cat "$tmp/e"; }
 
+# a camera the model lacks or that does not parse is invalid input (exit 2), for run --video
+# (found at the first step, nothing written) as for render
+for cam in nosuch track:nobody free:1,2; do
+  "$bin" run "$data/short_push.yaml" --out "$tmp/badcam" --no-plots --video "$tmp/badcam.mp4" \
+    --width 64 --height 48 --camera "$cam" >"$tmp/o" 2>"$tmp/e"; rc=$?
+  [[ $rc == 2 && $(wc -l <"$tmp/e") == 1 && ! -e $tmp/badcam && ! -e $tmp/badcam.mp4 ]] &&
+    grep -q -- "--camera" "$tmp/e" && ok "run --video --camera $cam: exit 2, one line, nothing written" ||
+    { bad "run --camera $cam (rc $rc)"; cat "$tmp/e"; }
+  "$bin" render "$data/short_push.yaml" --at 1 --png "$tmp/badcam.png" --camera "$cam" >"$tmp/o" 2>"$tmp/e"; rc=$?
+  [[ $rc == 2 && $(wc -l <"$tmp/e") == 1 && ! -e $tmp/badcam.png ]] && grep -q -- "--camera" "$tmp/e" &&
+    ok "render --camera $cam: exit 2, one line" || { bad "render --camera $cam (rc $rc)"; cat "$tmp/e"; }
+done
+# a folder as the video or the still: said before anything runs
+"$bin" run "$data/short_push.yaml" --out "$tmp/dirvideo" --no-plots --video "$tmp" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 2 && ! -e $tmp/dirvideo ]] && grep -qx -- "--video: $tmp is a directory (allowed: an MP4 file path)" "$tmp/e" &&
+  ok "run --video FOLDER: exit 2, says it is a directory" || { bad "run --video FOLDER (rc $rc)"; cat "$tmp/e"; }
+"$bin" render "$data/short_push.yaml" --at 1 --png "$tmp" >"$tmp/o" 2>"$tmp/e"; rc=$?
+[[ $rc == 2 ]] && grep -qx -- "--png: $tmp is a directory (allowed: a PNG file path)" "$tmp/e" &&
+  ok "render --png FOLDER: exit 2, says it is a directory" || { bad "render --png FOLDER (rc $rc)"; cat "$tmp/e"; }
+
 # errors: an unwritable video path, a time past the scenario's end; one line, no output
 "$bin" run "$data/short_push.yaml" --out "$tmp/run2" --no-plots --video /nonexistent/dir/x.mp4 \
   >"$tmp/o" 2>"$tmp/e"; rc=$?

@@ -125,6 +125,13 @@ int importModel(const Paths& paths, const ImportArgs& args) {
 
 int convertMeshes(const std::string& source_dir, const std::string& out_dir) {
   using namespace model_tools;
+  // a file where the folder goes: the converter would say "no such folder"
+  std::error_code ec;
+  if (std::filesystem::exists(source_dir, ec) && !std::filesystem::is_directory(source_dir, ec)) {
+    std::cerr << "aerobull model convert-meshes: " << source_dir
+              << ": is a file, not a folder of meshes\n";
+    return kExitInvalidInput;
+  }
   try {
     const std::vector<FolderConversion> done = convertMeshFolder(source_dir, out_dir);
     int vertices = 0, triangles = 0;
@@ -190,7 +197,8 @@ CommandRunner registerModelCommands(CLI::App& app, const Paths& paths) {
       "does: how models/meshes/obj is made from models/meshes");
   convert->add_option("source", state->convert_source, "folder of source meshes")->required();
   convert->add_option("--out", state->convert_out, "output folder (STEM.obj per source)")
-      ->required();
+      ->required()
+      ->check(nonEmptyPath());
 
   return [check, import, convert, state, paths]() -> int {
     if (*check) return checkModels(state->check_urdf, state->check_mjcf);

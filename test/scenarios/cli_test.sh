@@ -71,9 +71,9 @@ expect() {
   local rc=$?
   if [[ $rc == "$want" ]] && head -n 1 "$tmp/e" | grep -qE -- "$pattern" &&
     [[ $(grep -vc '^Run with --help for more information\.$' "$tmp/e") == 1 && ! -e $tmp/bad ]]; then
-    ok "$* -> exit $want: $(head -n 1 "$tmp/e")"
+    ok "${*//$'\n'/\\n} -> exit $want: $(head -n 1 "$tmp/e")"
   else
-    bad "$* -> exit $rc (expected $want, /$pattern/)"
+    bad "${*//$'\n'/\\n} -> exit $rc (expected $want, /$pattern/)"
     cat "$tmp/e"
   fi
 }
@@ -115,6 +115,8 @@ if "$bin" model check --help >/dev/null 2>&1; then
   expect 2 "^aerobull model import: $tmp: is a directory, not a URDF file$" model import "$tmp" --out "$tmp/bad"
   expect 2 '^--out: empty' model import "$src/models/aerobull.urdf" --out ""
   expect 2 "^aerobull model import: --package x=$tmp/none: $tmp/none is not a folder" model import "$src/models/aerobull.urdf" --out "$tmp/bad" --package "x=$tmp/none"
+  expect 2 "^aerobull model convert-meshes: $tmp/a_file: is a file, not a folder of meshes$" model convert-meshes "$tmp/a_file" --out "$tmp/bad"
+  expect 2 '^--out: empty' model convert-meshes "$src/models/meshes" --out ""
 fi
 if "$bin" sitl --help 2>&1 | grep -q -- --rate-hz; then
   expect 2 '^--duration-s: nan is not a finite number \(allowed: > 0 s\)$' sitl "$sp" --duration-s nan

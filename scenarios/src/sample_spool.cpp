@@ -29,7 +29,8 @@ SampleSpool::~SampleSpool() {
 }
 
 void SampleSpool::append(const Sample& s) {
-  if (memory_.empty()) memory_.reserve(kSamplesInMemory);
+  // grown by doubling, not reserved: a short run (a sweep point) takes only what it needs, and
+  // the doubling lands exactly on the power of two kSamplesInMemory
   memory_.push_back(s);
   if (memory_.size() == kSamplesInMemory) spill();
 }

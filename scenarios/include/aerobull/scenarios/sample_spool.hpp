@@ -18,6 +18,7 @@ class SampleSpool {
   /// Samples kept in memory before the temporary file is used: 65536 x 232 bytes = 15 MB,
   /// 262 s at 250 Hz, longer than any shipped scenario's phase (which therefore never writes).
   static constexpr std::size_t kSamplesInMemory = 65536;
+  static_assert((kSamplesInMemory & (kSamplesInMemory - 1)) == 0, "a power of two (append)");
 
   SampleSpool() = default;
   ~SampleSpool();

@@ -29,8 +29,10 @@ struct ShardSpec {
   int shard = 0, shards = 1;
 };
 
-std::optional<ShardSpec> parseShard(const std::string& text) {
-  static const std::regex kShard(R"((\d{1,6})/(\d{1,6}))");
+// --shard I/N of a grid of `points` points: N at most the point count (a shard of none would
+// be an array task that runs nothing)
+std::optional<ShardSpec> parseShard(const std::string& text, int points) {
+  static const std::regex kShard(R"((\d{1,9})/(\d{1,9}))");
   std::smatch m;
   if (!std::regex_match(text, m, kShard)) {
     std::cerr << "--shard: '" << text << "' is not I/N (allowed: I/N with 0 <= I < N)\n";
@@ -39,6 +41,11 @@ std::optional<ShardSpec> parseShard(const std::string& text) {
   ShardSpec s{std::stoi(m[1]), std::stoi(m[2])};
   if (s.shards < 1 || s.shard >= s.shards) {
     std::cerr << "--shard: " << text << ": I must be below N (allowed: I/N with 0 <= I < N)\n";
+    return std::nullopt;
+  }
+  if (s.shards > points) {
+    std::cerr << "--shard: " << text << ": N is more than the grid's " << points
+              << " points (allowed: N in 1 .. " << points << ")\n";
     return std::nullopt;
   }
   return s;
@@ -87,7 +94,7 @@ std::optional<Grid> loadSweepGrid(const Paths& paths, const SweepArgs& args) {
               << args.max_points << " (allowed: --yes to run them, or a larger --max-points)\n";
     return std::nullopt;
   }
-  if (!args.shard.empty() && !parseShard(args.shard)) return std::nullopt;
+  if (!args.shard.empty() && !parseShard(args.shard, n)) return std::nullopt;
   return grid;
 }
 
@@ -106,7 +113,7 @@ int writeSweep(const SweepResults& results, const std::string& out_dir, bool plo
     // every file complete before any is in place: an interruption leaves out_dir as it was
     StagedOutput stage(out_dir);
     try {
-      writeSweepOutputs(stage.dir(), results, plots);
+      writeSweepOutputs(stage.dir(), results, plots, &interruptFlag());
     } catch (const std::exception&) {
       if (!interrupted()) stage.keep();  // the gnuplot log the message names stays
       throw;
@@ -130,7 +137,9 @@ int writeSweep(const SweepResults& results, const std::string& out_dir, bool plo
 int sweepLocal(const Paths& paths, const SweepArgs& args) {
   const std::optional<Grid> grid = loadSweepGrid(paths, args);
   if (!grid) return kExitInvalidInput;
-  const ShardSpec spec = args.shard.empty() ? ShardSpec{} : *parseShard(args.shard);
+  const ShardSpec spec = args.shard.empty()
+                             ? ShardSpec{}
+                             : *parseShard(args.shard, static_cast<int>(grid->points.size()));
   const bool resume = !args.resume.empty();
   if (resume && !args.out_dir.empty() && !sameFolder(args.out_dir, args.resume)) {
     std::cerr << "--resume: " << args.resume << " is not --out " << args.out_dir
@@ -148,8 +157,9 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
   const int total = static_cast<int>(grid->points.size());
   const std::vector<int> indices = shardIndices(total, spec.shard, spec.shards);
   const int jobs = sweepJobs(args);
-  // a whole-grid run keeps every finished point at once (OUT/points/): --resume needs no more
-  const bool records = args.shard.empty();
+  // every finished point is kept at once (OUT/points/): --resume needs no more. The shards of a
+  // Slurm array share their --out, so a shard reads and replaces the records of its points only
+  const bool whole_grid = args.shard.empty();
   const std::string records_dir = (fs::path(out) / kPointRecordsFolder).string();
   const InterruptHandlers interrupt_handlers;
 
@@ -164,17 +174,23 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     shard.header = headerOf(*grid, scene.hash());
     if (resume) {
       try {
-        kept = loadPointRecords(records_dir, shard.header);
+        kept = whole_grid ? loadPointRecords(records_dir, shard.header)
+                          : loadPointRecords(records_dir, shard.header, indices);
       } catch (const MergeError& e) {
         for (const auto& m : e.messages()) std::cerr << m << "\n";
         return kExitInvalidInput;
       }
     } else {
       if (!makeOutputDir(out)) return kExitCouldNotRun;
+      // a run from zero: no earlier points
       std::error_code ec;
-      if (records) fs::remove_all(records_dir, ec);  // a run from zero: no earlier points
+      if (whole_grid) {
+        fs::remove_all(records_dir, ec);
+      } else {
+        removePointRecords(records_dir, total, indices);
+      }
     }
-    if (records && !makeOutputDir(records_dir)) return kExitCouldNotRun;
+    if (!makeOutputDir(records_dir)) return kExitCouldNotRun;
     std::vector<char> done(static_cast<std::size_t>(total), 0);
     for (const PointResult& p : kept) done[static_cast<std::size_t>(p.index)] = 1;
     for (int i : indices) {
@@ -182,11 +198,7 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     }
     PoolHooks hooks;
     hooks.stop = &interruptFlag();
-    if (records) {
-      hooks.finished = [&](const PointResult& p) {
-        writePointRecord(records_dir, shard.header, p);
-      };
-    }
+    hooks.finished = [&](const PointResult& p) { writePointRecord(records_dir, shard.header, p); };
     const std::string label = args.shard.empty() ? grid->name : grid->name + " shard " + args.shard;
     SweepProgress progress(progressWanted(args.progress), label, static_cast<int>(todo.size()));
     shard.points = runPoints(*grid, scene, todo, jobs, progress, hooks);
@@ -197,21 +209,19 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     }
   }
   const auto reportInterrupted = [&](const char* when) {
-    // counted on disk: a point that failed meanwhile may have left the pool's result empty
+    // counted on disk (this run's points only): a point that failed meanwhile may have left the
+    // pool's result empty
     std::size_t points = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(records_dir, ec)) {
-      points += e.path().filename().string().rfind("shard-", 0) == 0 ? 1 : 0;
+    for (int i : indices) {
+      points += fs::exists(fs::path(records_dir) / shardFileName(i, total), ec) ? 1 : 0;
     }
-    if (records) {
-      std::fprintf(stderr,
-                   "aerobull sweep: interrupted (%s) %s; %zu of %d points kept in %s/ (resume "
-                   "with --resume %s)\n",
-                   interruptName(), when, points, total, records_dir.c_str(), out.c_str());
-    } else {
-      std::fprintf(stderr, "aerobull sweep: interrupted (%s) %s; nothing written to %s\n",
-                   interruptName(), when, out.c_str());
-    }
+    const std::string shard_arg = whole_grid ? "" : " --shard " + args.shard;
+    std::fprintf(stderr,
+                 "aerobull sweep: interrupted (%s) %s; %zu of %zu points kept in %s/ (resume "
+                 "with --resume %s%s)\n",
+                 interruptName(), when, points, indices.size(), records_dir.c_str(), out.c_str(),
+                 shard_arg.c_str());
     return interruptExitCode();
   };
   if (interrupted()) {
@@ -224,7 +234,12 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
   std::fprintf(stderr, "%s: %zu points on %d jobs in %.1f s%s\n", grid->name.c_str(), todo.size(),
                jobs, secondsSince(start), resumed.c_str());
 
-  if (!args.shard.empty()) {
+  // the kept points read back from their records, the new ones from memory: the records hold
+  // every number at full precision, so the outputs are the bytes of a one-go run
+  for (PointResult& p : kept) shard.points.push_back(std::move(p));
+  std::sort(shard.points.begin(), shard.points.end(),
+            [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
+  if (!whole_grid) {
     const std::string file = (fs::path(out) / shardFileName(spec.shard, spec.shards)).string();
     try {
       scenarios::writeFileAtomically(file, shardJson(shard));
@@ -235,11 +250,6 @@ int sweepLocal(const Paths& paths, const SweepArgs& args) {
     std::printf("wrote %s (%zu of %d points)\n", file.c_str(), shard.points.size(), total);
     return kExitOk;
   }
-  // the kept points read back from their records, the new ones from memory: the records hold
-  // every number at full precision, so the outputs are the bytes of a one-go run
-  for (PointResult& p : kept) shard.points.push_back(std::move(p));
-  std::sort(shard.points.begin(), shard.points.end(),
-            [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
   // a one-go run is the single shard of one: the same merge as shards get
   const int rc = writeSweep(mergeShards({shard}, {"(local run)"}), out, !args.no_plots);
   return interrupted() ? reportInterrupted("while writing the outputs") : rc;

@@ -108,6 +108,11 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
                                                 : args.out_dir);
   job.job_name = grid->name;
   const int points = static_cast<int>(grid->points.size());
+  if (args.shards > points) {
+    std::cerr << "--shards: " << args.shards << " is more than the grid's " << points
+              << " points (allowed: 1 .. " << points << ")\n";
+    return kExitInvalidInput;
+  }
   job.shards = args.shards > 0 ? args.shards : std::min(points, kDefaultSlurmShards);
   job.cpus_per_task = args.cpus_per_task;
   job.partition = args.partition;
@@ -135,6 +140,7 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
       return mergeInto(job, !args.no_plots);
     }
     job.tasks = *missing;
+    job.resume = true;
   }
   const std::string script = sbatchScript(job);
   if (args.dry_run) {
@@ -147,6 +153,9 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
   if (!resume) {
     removeStale(shardsDir(job), std::regex(R"(shard-\d+-of-\d+\.json)"));
     removeStale(logsDir(job), std::regex(R"(task-\d+\.log)"));
+    // the points' records of an earlier array (another grid, maybe) are not this one's
+    std::error_code ec;
+    fs::remove_all(fs::path(shardsDir(job)) / kPointRecordsFolder, ec);
   }
   const std::string script_path = (fs::path(logsDir(job)) / "sweep.sbatch").string();
   std::string job_id;

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "aerobull/scenarios/outputs.hpp"
+#include "aerobull/scenarios/status_line.hpp"
 #include "aerobull/scenarios/sweep/executor.hpp"
 #include "aerobull/scenarios/sweep/slurm.hpp"
 #include "aerobull/scenarios/sweep/sweep_result.hpp"
@@ -184,22 +185,24 @@ int sweepSlurm(const Paths& paths, const SweepArgs& args) {
     return kExitOk;
   }
 
-  const bool draw = args.progress || isatty(STDERR_FILENO);
+  scenarios::StatusLine status(args.progress || isatty(STDERR_FILENO), isatty(STDERR_FILENO));
+  std::string last_states;
   try {
     waitForJob(job_id, logsDir(job), kPollInterval_s, [&](const std::vector<std::string>& states) {
-      if (!draw) return;
       std::map<std::string, int> count;
       for (const std::string& s : states) ++count[s];
       std::string line;
       for (const auto& [state, n] : count) line += " " + std::to_string(n) + " " + state;
-      std::fprintf(stderr, "\r[slurm job %s]%s        ", job_id.c_str(), line.c_str());
-      std::fflush(stderr);
+      // a change of the tasks' states is a milestone: a log gets a line for each
+      if (!status.due(/*milestone=*/line != last_states)) return;
+      last_states = line;
+      status.draw("[slurm job " + job_id + "]" + line);
     });
   } catch (const SlurmError& e) {
     for (const auto& m : e.messages()) std::cerr << m << "\n";
     return kExitCouldNotRun;
   }
-  if (draw) std::fputc('\n', stderr);
+  status.finish();
 
   // every task must have completed and left its shard
   std::map<int, TaskState> states;

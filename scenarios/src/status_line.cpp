@@ -16,9 +16,10 @@ StatusLine::StatusLine(bool enabled, bool live)
 
 bool StatusLine::due(bool milestone) const {
   if (!enabled_) return false;
+  if (milestone) return true;
   const double since_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_draw_).count();
-  return live_ ? since_s >= kRedrawInterval_s : (milestone || since_s >= kLogInterval_s);
+  return since_s >= (live_ ? kRedrawInterval_s : kLogInterval_s);
 }
 
 void StatusLine::draw(const std::string& text) {

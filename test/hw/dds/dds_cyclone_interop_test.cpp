@@ -64,7 +64,7 @@ msg::ActuatorMotors_ motorsNumber(int k) {
 }
 
 TEST(DdsCycloneInterop, MotorsToCycloneOdometryBack) {
-  const int domain = test::privateDomainId(7);
+  const int domain = test::privateDomainId();
   DdsParticipant participant(domain, "fast dds side");
   std::mutex mutex;
   std::vector<msg::VehicleOdometry_> answers;

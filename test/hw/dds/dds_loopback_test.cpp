@@ -3,6 +3,8 @@
 // the companion side.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -40,6 +42,16 @@ Px4VehicleOdometry hoverOdometry(std::uint64_t sample_us) {
   m.velocity = {0.5f, -0.25f, 0.125f};
   m.angular_velocity = {0.1f, 0.2f, 0.3f};
   return m;
+}
+
+TEST(PrivateDomainId, TwoReservationsFromTheSameStartGetTwoIds) {
+  // what two test processes whose PIDs map to the same id get (flock is per open file)
+  const int first = ::aerobull::test::reserveDomainId(4242);
+  const int second = ::aerobull::test::reserveDomainId(4242);
+  EXPECT_NE(first, second);
+  EXPECT_GE(std::min(first, second), 1);
+  EXPECT_LE(std::max(first, second), kMaxDomainId);
+  EXPECT_EQ(test::privateDomainId(), test::privateDomainId()) << "one id per process";
 }
 
 TEST_F(DdsLoopback, OdometryReachesTheLoopConverted) {

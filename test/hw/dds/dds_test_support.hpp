@@ -1,22 +1,20 @@
-// Shared helpers of the DDS tests: a test-private domain id and polling waits.
+// Shared helpers of the DDS tests: the test-private domain id and polling waits.
 #pragma once
 
 #include <unistd.h>
 
 #include <functional>
 
+#include "../../common/private_dds_domain.hpp"
 #include "../../common/tolerances.hpp"
 #include "aerobull/hw/dds/dds_topics.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 
 namespace aerobull::hw::dds::test {
 
-/// A domain id of this test process, so parallel tests (ctest -j) do not meet: derived from the
-/// PID, within 1..kMaxDomainId (0, ROS 2's default, is left to any ROS 2 node on the machine).
-inline int privateDomainId(int offset = 0) {
-  return 1 + static_cast<int>((static_cast<unsigned>(::getpid()) + static_cast<unsigned>(offset)) %
-                              static_cast<unsigned>(kMaxDomainId));
-}
+/// A domain id no other test process holds (test/common/private_dds_domain.hpp).
+using ::aerobull::test::privateDomainId;
+static_assert(::aerobull::test::kTestDomainIds == kMaxDomainId, "the test ids span every id");
 
 /// Polls done every kPoll_s until it is true or timeout_s passes; returns done().
 inline bool waitFor(const std::function<bool()>& done, double timeout_s) {

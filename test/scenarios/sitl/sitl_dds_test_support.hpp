@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../../common/private_dds_domain.hpp"
 #include "aerobull/hw/monotonic_clock.hpp"
 #include "aerobull/process/child_process.hpp"
 #include "aerobull/scenarios/sitl/px4_standin.hpp"
@@ -35,9 +36,8 @@ inline constexpr double kHostStall_s = kWallClockSlack_s;
 /// together). Each failed attempt is printed with the stall; the case fails when all do.
 inline constexpr int kAttempts = 3;
 
-inline int privateDomainId() {
-  return 1 + static_cast<int>(static_cast<unsigned>(::getpid()) % 232u);
-}
+/// A domain id no other test process holds (test/common/private_dds_domain.hpp).
+using ::aerobull::test::privateDomainId;
 
 inline StandInParams standInParams() {
   StandInParams params;

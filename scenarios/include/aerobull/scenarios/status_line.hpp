@@ -1,8 +1,9 @@
-// One status line on stderr, the rule every progress display follows (run, sweep, calibrate):
-// on a terminal it is redrawn in place with '\r' at most every 0.25 s; elsewhere (a file, a CI
-// log) it is a plain newline-terminated line at most every 5 s and at every milestone the caller
-// names (a phase change, a finished point). The wall clock is for display only: it never reaches
-// a simulation or its outputs.
+// One status line on stderr, the rule every progress display follows (run, sweep, Slurm wait,
+// calibrate): on a terminal it is redrawn in place with '\r' at most every 0.25 s; elsewhere (a
+// file, a CI log) it is a plain newline-terminated line at most every 5 s. A milestone the
+// caller names (a phase change, the last evaluation, a change of the Slurm tasks' states) is
+// drawn at once either way. The wall clock is for display only: it never reaches a simulation
+// or its outputs.
 #pragma once
 
 #include <chrono>
@@ -22,6 +23,7 @@ class StatusLine {
   void draw(const std::string& text);
   /// Ends a live line with a newline (if anything was drawn).
   void finish();
+  bool enabled() const { return enabled_; }
   bool live() const { return live_; }
   /// Wall seconds since construction (for rates and ETAs on the line).
   double elapsed_s() const;

@@ -1,10 +1,11 @@
 #include "aerobull/sim/rotor_thrust_losses.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <vector>
+#include <utility>
 
 #include "aerobull/controller/angles.hpp"
 #include "aerobull/sim/model_names.hpp"
@@ -33,18 +34,24 @@ double discFractionInside(double radius_m, const DiscPlaneRect& rect) {
   if (!(a < b) || !(rect.v0 < rect.v1)) return 0.0;
   // Between these breakpoints the clipped chord [max(v0, -s), min(v1, s)] keeps one form, so
   // each piece integrates in closed form.
-  std::vector<double> cuts = {a, b};
+  // at most the two ends and two crossings per rectangle edge; no heap (Plant::step calls this)
+  std::array<double, 6> cuts{a, b};
+  std::size_t n = 2;
   for (const double c : {rect.v0, rect.v1}) {
     if (std::abs(c) < R) {
       const double u = halfChord(R, c);
       for (const double uc : {-u, u}) {
-        if (uc > a && uc < b) cuts.push_back(uc);
+        if (uc > a && uc < b) cuts[n++] = uc;
       }
     }
   }
-  std::sort(cuts.begin(), cuts.end());
+  // insertion sort of at most 6 values (std::sort's threshold path trips GCC 12's
+  // -Warray-bounds on so short an array)
+  for (std::size_t i = 1; i < n; ++i) {
+    for (std::size_t j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
+  }
   double area_m2 = 0.0;
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+  for (std::size_t k = 0; k + 1 < n; ++k) {
     const double lo = cuts[k], hi = cuts[k + 1];
     if (!(hi > lo)) continue;
     const double s = halfChord(R, 0.5 * (lo + hi));

@@ -281,5 +281,30 @@ TEST(Plant, StepDoesNotAllocate) {
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
+TEST(Plant, StepWithEveryFidelityOptionDoesNotAllocate) {
+  // the shipped plant turns several on: the shadow's disc area, the battery, the tilt drive,
+  // the mocap path and stick-slip run in every physics step
+  if (!AEROBULL_COUNT_ALLOCATIONS) GTEST_SKIP() << "operator new belongs to ASan in this build";
+  PlantConfig config;
+  config.thrust_losses.coaxial_lower_thrust_ratio = 0.8;
+  config.thrust_losses.plate_inflow_loss = 0.5;
+  config.thrust_losses.plate_width_m = 0.45;
+  config.battery.internal_resistance_Ohm = 0.02;
+  config.tilt_drive.enabled = true;
+  config.estimator.mocap_velocity = true;
+  config.stick_slip.enabled = true;
+  Plant plant(defaultScenePath(), config);
+  InitialState initial;
+  initial.tilt_rad = 0.8;  // the plate's shadow falls on the back discs
+  plant.reset(initial);
+  ActuatorCommand c = hoverCommand(plant);
+  c.tilt_rad = 0.8;
+  plant.step(c);
+  ASSERT_GT(plant.thrustLosses().shadowFractions()[2], 0.0) << "the shadow path must run";
+  const long before = g_allocations.load();
+  for (int n = 0; n < 100; ++n) plant.step(c);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace aerobull::sim

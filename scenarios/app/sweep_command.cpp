@@ -29,34 +29,32 @@ std::string oneLine(const std::string& text) {
   return out;
 }
 
+// A validator that accepts what `pattern` matches whole and else says what is allowed.
+CLI::Validator regexValidator(const std::regex& pattern, const std::string& what,
+                              const std::string& allowed, const std::string& name) {
+  return CLI::Validator(
+      [&pattern, what, allowed](std::string& text) -> std::string {
+        return std::regex_match(text, pattern)
+                   ? ""
+                   : "'" + oneLine(text) + "' is not " + what + " (allowed: " + allowed + ")";
+      },
+      name, name);
+}
+
 // sbatch's partition names: letters, digits, '_', '-', '.', a comma-separated list of them
 const CLI::Validator& slurmPartitionValidator() {
-  static const CLI::Validator validator(
-      [](std::string& text) -> std::string {
-        static const std::regex kPartitions(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
-        return std::regex_match(text, kPartitions)
-                   ? ""
-                   : "'" + oneLine(text) +
-                         "' is not a partition name (allowed: letters, digits, _ - ., "
-                         "comma-separated)";
-      },
-      "PARTITION", "partition");
+  static const std::regex kPartitions(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
+  static const CLI::Validator validator = regexValidator(
+      kPartitions, "a partition name", "letters, digits, _ - ., comma-separated", "PARTITION");
   return validator;
 }
 
 // sbatch --time: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS, or UNLIMITED / INFINITE
 const CLI::Validator& slurmTimeValidator() {
-  static const CLI::Validator validator(
-      [](std::string& text) -> std::string {
-        static const std::regex kTime(
-            R"(\d+|\d+:\d+|\d+:\d+:\d+|\d+-\d+|\d+-\d+:\d+|\d+-\d+:\d+:\d+|UNLIMITED|INFINITE)");
-        return std::regex_match(text, kTime)
-                   ? ""
-                   : "'" + oneLine(text) +
-                         "' is not a Slurm time (allowed: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, "
-                         "D-HH:MM:SS, UNLIMITED)";
-      },
-      "TIME", "Slurm time");
+  static const std::regex kTime(
+      R"(\d+|\d+:\d+|\d+:\d+:\d+|\d+-\d+|\d+-\d+:\d+|\d+-\d+:\d+:\d+|UNLIMITED|INFINITE)");
+  static const CLI::Validator validator = regexValidator(
+      kTime, "a Slurm time", "MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS, UNLIMITED", "TIME");
   return validator;
 }
 

@@ -21,6 +21,7 @@ option(AEROBULL_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AEROBULL_TEST_PCH "Precompile GoogleTest and Eigen once for the module tests" ON)
 
 include(cmake/Warnings.cmake)
+include(cmake/ColdCode.cmake)
 include(CTest)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -19,7 +19,7 @@ target_include_directories(aerobull_model_tools PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/include>)
 target_link_libraries(aerobull_model_tools
   PUBLIC aerobull::sim urdfdom::urdfdom_model
-  PRIVATE assimp::assimp aerobull_warnings)
+  PRIVATE assimp::assimp aerobull_warnings aerobull_cold_code)
 
 # Regenerate the committed meshes with
 #   cmake --build BUILD --target aerobull_generate_meshes

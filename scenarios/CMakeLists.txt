@@ -20,6 +20,7 @@ add_library(aerobull_scenario_core
   src/phase_metrics_json.cpp
   src/gnuplot.cpp
   src/plots.cpp
+  src/plot_data.cpp
   src/golden.cpp
   src/oscillation_json.cpp
 )
@@ -28,7 +29,7 @@ target_include_directories(aerobull_scenario_core PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(aerobull_scenario_core PUBLIC aerobull::controller aerobull::plant_options
                       aerobull_analysis  # the per-phase statistics, oscillation, verdict
                       nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp aerobull::process aerobull_warnings)
+                      PRIVATE yaml-cpp aerobull::process aerobull_warnings aerobull_cold_code)
 
 if(TARGET aerobull_sim)
   add_library(aerobull_runner src/runner.cpp src/scenario_plant.cpp src/sample_recorder.cpp
@@ -43,7 +44,7 @@ if(TARGET aerobull_sim)
                  app/report_command.cpp app/sweep_command.cpp app/model_command.cpp
                  app/sitl_command.cpp app/interrupt.cpp app/staged_output.cpp)
   target_link_libraries(aerobull PRIVATE aerobull::runner CLI11::CLI11 nlohmann_json::nlohmann_json
-                        aerobull_warnings)
+                        aerobull_warnings aerobull_cold_code)
   if(TARGET aerobull_render)
     target_link_libraries(aerobull PRIVATE aerobull::render)
     target_compile_definitions(aerobull PRIVATE AEROBULL_WITH_RENDER=1)

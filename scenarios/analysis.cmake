@@ -11,5 +11,5 @@ add_library(aerobull_analysis
 )
 add_library(aerobull::analysis ALIAS aerobull_analysis)
 target_include_directories(aerobull_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aerobull_analysis PUBLIC Eigen3::Eigen PRIVATE aerobull_warnings)
+target_link_libraries(aerobull_analysis PUBLIC Eigen3::Eigen PRIVATE aerobull_warnings aerobull_cold_code)
 target_compile_features(aerobull_analysis PUBLIC cxx_std_17)

@@ -21,7 +21,7 @@ if(TARGET aerobull_sweep AND (TARGET NLopt::nlopt_cxx OR TARGET NLopt::nlopt))
   endif()
   target_link_libraries(aerobull_calibration PUBLIC aerobull::sweep
                         PRIVATE ${aerobull_nlopt} yaml-cpp nlohmann_json::nlohmann_json
-                        aerobull_warnings)
+                        aerobull_warnings aerobull_cold_code)
   target_link_libraries(aerobull PRIVATE aerobull::calibration)
   target_compile_definitions(aerobull PRIVATE AEROBULL_WITH_CALIBRATION=1)
 else()

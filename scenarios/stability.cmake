@@ -9,7 +9,7 @@ add_library(aerobull_stability
 add_library(aerobull::stability ALIAS aerobull_stability)
 target_include_directories(aerobull_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerobull_stability PUBLIC aerobull::runner aerobull::analysis
-                      PRIVATE nlohmann_json::nlohmann_json aerobull_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json aerobull_warnings aerobull_cold_code)
 
 target_sources(aerobull PRIVATE app/stability_command.cpp)
 target_link_libraries(aerobull PRIVATE aerobull::stability)

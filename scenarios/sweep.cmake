@@ -17,7 +17,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(aerobull_sweep PUBLIC aerobull::runner
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads aerobull::process
                       aerobull_stability  # the optional modes per point
-                      aerobull_warnings)
+                      aerobull_warnings aerobull_cold_code)
 
 # the command line of the subsystem: registerSweepCommands (app/sweep_command.cpp) and the
 # commands it dispatches to

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "aerobull/scenarios/gnuplot.hpp"
+#include "aerobull/scenarios/plot_data.hpp"
 
 namespace aerobull::scenarios {
 namespace {
@@ -14,48 +15,49 @@ namespace fs = std::filesystem;
 
 constexpr const char* kTerminal = "set terminal pngcairo noenhanced size 1200,900 font 'Sans,10'\n";
 
-std::string pushPlot(const std::string& csv, const std::string& png) {
+// the curve of column y over time
+std::string overTime(const PlotData& d, const std::string& y) { return d.curve("time_s", y); }
+
+std::string pushPlot(const PlotData& d, const std::string& png) {
   std::ostringstream g;
   g << kTerminal << "set output '" << png << "'\n"
-    << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
+    << "set grid\n"
     << "set multiplot layout 3,1 title 'plate position, setpoint and pushing force'\n"
-    << "set ylabel 'l [m]'\nplot '" << csv
-    << "' using 'time_s':'plate_m' with lines lw 2 title 'l', "
-    << "'' using 'time_s':'plate_ref_m' with lines dt 2 title 'l*'\n"
-    << "set ylabel 'delta_p [m]'\nplot '" << csv
-    << "' using 'time_s':'delta_p_m' with lines lw 2 title 'delta_p'\n"
-    << "set ylabel 'force [N]'\nset xlabel 'time [s]'\nplot '" << csv
-    << "' using 'time_s':'force_N' with lines lw 1 title 'EE normal force'\n"
+    << "set ylabel 'l [m]'\nplot " << overTime(d, "plate_m") << " with lines lw 2 title 'l', "
+    << overTime(d, "plate_ref_m") << " with lines dt 2 title 'l*'\n"
+    << "set ylabel 'delta_p [m]'\nplot " << overTime(d, "delta_p_m")
+    << " with lines lw 2 title 'delta_p'\n"
+    << "set ylabel 'force [N]'\nset xlabel 'time [s]'\nplot " << overTime(d, "force_N")
+    << " with lines lw 1 title 'EE normal force'\n"
     << "unset multiplot\n";
   return g.str();
 }
 
-std::string rotorsPlot(const std::string& csv, const std::string& png) {
+std::string rotorsPlot(const PlotData& d, const std::string& png) {
   std::ostringstream g;
   g << kTerminal << "set output '" << png << "'\n"
-    << "set datafile separator ','\nset grid\nset yrange [0:1.05]\n"
+    << "set grid\nset yrange [0:1.05]\n"
     << "set title 'rotor speed as a fraction of Omega_max (3,4,5,8 back/tilting)'\n"
     << "set xlabel 'time [s]'\nset ylabel 'Omega / Omega_max'\nplot ";
   for (int i = 1; i <= 8; ++i) {
     const bool back = i == 3 || i == 4 || i == 5 || i == 8;
-    g << (i > 1 ? ", " : "") << "'" << csv << "' using 'time_s':'rotor" << i
-      << "_ratio' with lines lw " << (back ? 2 : 1) << " title 'rotor " << i
+    g << (i > 1 ? ", " : "") << overTime(d, "rotor" + std::to_string(i) + "_ratio")
+      << " with lines lw " << (back ? 2 : 1) << " title 'rotor " << i
       << (back ? " (back)" : " (front)") << "'";
   }
   g << "\n";
   return g.str();
 }
 
-std::string attitudePlot(const std::string& csv, const std::string& png) {
+std::string attitudePlot(const PlotData& d, const std::string& png) {
   std::ostringstream g;
   g << kTerminal << "set output '" << png << "'\n"
-    << "set datafile separator ','\nset grid\nset multiplot layout 3,1 title "
+    << "set grid\nset multiplot layout 3,1 title "
        "'attitude: reference (dashed) and actual'\n";
-  const char* names[3] = {"roll", "pitch", "yaw"};
-  for (const char* n : names) {
-    g << "set ylabel '" << n << " [deg]'\nplot '" << csv << "' using 'time_s':'" << n
-      << "_deg' with lines lw 2 title '" << n << "', '' using 'time_s':'" << n
-      << "_ref_deg' with lines dt 2 lw 2 title '" << n << "*'\n";
+  for (const std::string n : {"roll", "pitch", "yaw"}) {
+    g << "set ylabel '" << n << " [deg]'\nplot " << overTime(d, n + "_deg")
+      << " with lines lw 2 title '" << n << "', " << overTime(d, n + "_ref_deg")
+      << " with lines dt 2 lw 2 title '" << n << "*'\n";
   }
   g << "unset multiplot\n";
   return g.str();
@@ -100,7 +102,12 @@ std::string forcePlot(const Scenario& scenario, const RunRecord& record, const s
 std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& scenario,
                                     const RunRecord& record, const std::atomic<bool>* stop) {
   const fs::path dir(out_dir);
-  const std::string csv = (dir / "timeseries.csv").string();
+  // hidden beside the plots, like drawWithGnuplot's temporary files; removed when they are drawn
+  const PlotData data((dir / "timeseries.csv").string(), (dir / ".plot_data.f64").string(),
+                      {"time_s", "plate_m", "plate_ref_m", "delta_p_m", "force_N", "rotor1_ratio",
+                       "rotor2_ratio", "rotor3_ratio", "rotor4_ratio", "rotor5_ratio",
+                       "rotor6_ratio", "rotor7_ratio", "rotor8_ratio", "roll_deg", "roll_ref_deg",
+                       "pitch_deg", "pitch_ref_deg", "yaw_deg", "yaw_ref_deg"});
   struct Plot {
     std::string file, script;
   };
@@ -111,9 +118,9 @@ std::vector<std::string> writePlots(const std::string& out_dir, const Scenario& 
     drawWithGnuplot(
         out_dir, p.file,
         [&](const std::string& tmp_png) {
-          if (p.file == "push.png") return pushPlot(csv, tmp_png);
-          if (p.file == "rotors.png") return rotorsPlot(csv, tmp_png);
-          if (p.file == "attitude.png") return attitudePlot(csv, tmp_png);
+          if (p.file == "push.png") return pushPlot(data, tmp_png);
+          if (p.file == "rotors.png") return rotorsPlot(data, tmp_png);
+          if (p.file == "attitude.png") return attitudePlot(data, tmp_png);
           return forcePlot(scenario, record, tmp_png);
         },
         stop);

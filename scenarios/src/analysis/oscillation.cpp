@@ -68,7 +68,8 @@ void validate(const std::vector<double>& x, double dt_s, const OscillationOption
   if (!(std::isfinite(dt_s) && dt_s > 0.0))
     throw std::invalid_argument("analyzeOscillation: dt_s must be finite and positive");
   if (!(o.min_periods > 0.0) || o.zero_pad_factor < 1 || !(o.peak_separation_periods > 0.0) ||
-      !(o.peak_fit_periods > 0.0) || o.min_peaks < 2 || std::isnan(o.max_frequency_Hz))
+      !(o.peak_fit_periods > 0.0) || o.min_peaks < 2 || std::isnan(o.max_frequency_Hz) ||
+      o.max_padded_samples < 1)
     throw std::invalid_argument("analyzeOscillation: option out of range");
 }
 
@@ -118,8 +119,11 @@ Oscillation analyzeOscillation(const std::vector<double>& x, double dt_s,
   }
 
   // search band in bins of the padded spectrum: bin j is j / (m dt) Hz
+  const std::size_t padded_target = std::max(
+      n,
+      std::min(static_cast<std::size_t>(options.zero_pad_factor) * n, options.max_padded_samples));
   std::size_t m = 1;
-  while (m < static_cast<std::size_t>(options.zero_pad_factor) * n) m *= 2;
+  while (m < padded_target) m *= 2;
   const double md = static_cast<double>(m);
   const double window_s = static_cast<double>(n) * dt_s;
   const double f_lo_Hz = options.min_periods / window_s;
@@ -137,11 +141,17 @@ Oscillation analyzeOscillation(const std::vector<double>& x, double dt_s,
   const double denom = n > 1 ? static_cast<double>(n - 1) : 1.0;
   for (std::size_t k = 0; k < n; ++k)
     padded[k] = y[k] * (0.5 - 0.5 * std::cos(2.0 * kPi * static_cast<double>(k) / denom));
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spectrum;
-  fft.fwd(spectrum, padded);
   std::vector<double> mag(m / 2 + 1);
-  for (std::size_t j = 0; j <= m / 2; ++j) mag[j] = std::abs(spectrum[j]);
+  {
+    // the bins up to Nyquist only: the same values as the full transform's (Eigen mirrors them
+    // into the upper half otherwise), in half its memory
+    Eigen::FFT<double> fft;
+    fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    std::vector<std::complex<double>> spectrum;
+    fft.fwd(spectrum, padded);
+    for (std::size_t j = 0; j <= m / 2; ++j) mag[j] = std::abs(spectrum[j]);
+  }
+  std::vector<double>().swap(padded);
 
   // the band's peak, unless the largest non-dc content lies below the band
   const auto argmax = [&mag](std::size_t a, std::size_t b) {

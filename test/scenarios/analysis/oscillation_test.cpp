@@ -21,8 +21,11 @@ using testing::sinusoid;
 // spacing of the zero-padded spectrum analyzeOscillation evaluates [Hz]: the peak bin is within
 // half of it of the true peak and the parabolic refinement moves it by at most half a bin more
 double paddedBin_Hz(int n, const OscillationOptions& o = {}) {
+  const std::size_t count = static_cast<std::size_t>(n);
+  const std::size_t target = std::max(
+      count, std::min(count * static_cast<std::size_t>(o.zero_pad_factor), o.max_padded_samples));
   std::size_t m = 1;
-  while (m < static_cast<std::size_t>(o.zero_pad_factor * n)) m *= 2;
+  while (m < target) m *= 2;
   return 1.0 / (static_cast<double>(m) * kDt_s);
 }
 
@@ -160,6 +163,25 @@ TEST(AnalysisOscillation, WindowShorterThanTwoPeriodsHasNoFrequency) {
   EXPECT_TRUE(analyzeOscillation(sinusoid(750, 0.0, 1.0, 1.0, 0.0, 0.0, 1), kDt_s).found);
 }
 
+TEST(AnalysisOscillation, LongWindowsArePaddedLessAndStillFindTheirFrequency) {
+  // 1200 s at 250 Hz (300,000 samples) of 0.7 Hz: padded 8x it would be 4 Mi samples; the cap
+  // pads it to 2^20, whose bins are 3.8 mHz apart
+  const double f = 0.7;
+  const int n = 300000;
+  OscillationOptions uncapped;
+  uncapped.max_padded_samples = std::size_t{1} << 30;
+  ASSERT_GT(paddedBin_Hz(n), 2.0 * paddedBin_Hz(n, uncapped));  // the cap binds here
+  const Oscillation o = analyzeOscillation(sinusoid(n, 13.0, 0.5, f, 0.0, 0.05, 5), kDt_s);
+  ASSERT_TRUE(o.found) << o.reason;
+  EXPECT_NEAR(o.frequency_Hz, f, paddedBin_Hz(n));
+  // a window of a few seconds is padded as before: the same figures, bit for bit
+  const std::vector<double> short_x = sinusoid(2000, 13.0, 2.0, 1.5, -0.2, 0.05, 7);
+  const Oscillation a = analyzeOscillation(short_x, kDt_s);
+  const Oscillation b = analyzeOscillation(short_x, kDt_s, uncapped);
+  EXPECT_EQ(a.frequency_Hz, b.frequency_Hz);
+  EXPECT_EQ(a.envelope_growth_per_s, b.envelope_growth_per_s);
+}
+
 TEST(AnalysisOscillation, RejectsBadInput) {
   EXPECT_THROW(analyzeOscillation({}, kDt_s), std::invalid_argument);
   EXPECT_THROW(analyzeOscillation({1.0, std::numeric_limits<double>::quiet_NaN()}, kDt_s),
@@ -168,6 +190,9 @@ TEST(AnalysisOscillation, RejectsBadInput) {
   OscillationOptions bad;
   bad.min_peaks = 1;
   EXPECT_THROW(analyzeOscillation({1.0, 2.0}, kDt_s, bad), std::invalid_argument);
+  OscillationOptions no_bins;
+  no_bins.max_padded_samples = 0;
+  EXPECT_THROW(analyzeOscillation({1.0, 2.0}, kDt_s, no_bins), std::invalid_argument);
   EXPECT_THROW(detrend({}, kDt_s), std::invalid_argument);
 }
 

@@ -3,6 +3,7 @@
 // pitch and yaw over the whole phase and over the settled window.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@ struct OscillationOptions {
   /// The windowed signal is zero-padded to the next power of two >= this x the sample count,
   /// so the spectrum is evaluated every 1 / (factor x T_window) Hz or finer.
   int zero_pad_factor = 8;
+  /// ... but to no more samples than this, unless the signal itself is longer (then to the next
+  /// power of two >= its count). The transform's buffers take ~40 bytes per padded sample: a
+  /// one-hour phase at 250 Hz padded 8x took 0.4 GB (scripts/bench soak). The cap binds only
+  /// beyond 131,072 samples (524 s at 250 Hz), whose bins are 1 / T_window < 2 mHz apart
+  /// before any padding, far finer than the Hz-scale oscillations the verdict looks for.
+  std::size_t max_padded_samples = std::size_t{1} << 20;
   /// Peaks of one sign closer than this many dominant periods to a larger one are ignored
   /// (noise ripples near a crest or a zero crossing).
   double peak_separation_periods = 0.5;
@@ -77,7 +84,8 @@ std::vector<double> detrend(const std::vector<double>& x, double dt_s,
 ///
 /// Throws std::invalid_argument when `x` is empty or holds a non-finite value, dt_s is not
 /// finite and positive, or an option is out of range (min_periods <= 0, zero_pad_factor < 1,
-/// peak_separation_periods or peak_fit_periods <= 0, min_peaks < 2, max_frequency_Hz NaN).
+/// peak_separation_periods or peak_fit_periods <= 0, min_peaks < 2, max_frequency_Hz NaN,
+/// max_padded_samples 0).
 Oscillation analyzeOscillation(const std::vector<double>& x, double dt_s,
                                const OscillationOptions& options = {});
 

@@ -48,6 +48,7 @@ add_library(aerobull_render
   src/osmesa_context.cpp
   src/overlays.cpp
   src/png_writer.cpp
+  src/renderer_startup.cpp
   src/still.cpp
   src/video_encoder.cpp
   src/video_recorder.cpp

@@ -215,6 +215,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   }
 }
 
+void OffscreenRenderer::releaseContext() { gl_->release(); }
+
 void OffscreenRenderer::render(const mjModel* m, const mjData* d, const Overlay* overlay,
                                Image& out) {
   renderBottomUp(m, d, overlay, bottom_up_.data());

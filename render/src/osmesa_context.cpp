@@ -43,9 +43,7 @@ OsmesaContext::OsmesaContext()
 OsmesaContext::~OsmesaContext() {
   if (context_ != nullptr) {
     // release it first: Mesa frees a context's framebuffer only when it is not bound
-    if (isCurrent()) {
-      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    }
+    release();
     OSMesaDestroyContext(context_);
   }
 }
@@ -57,6 +55,12 @@ void OsmesaContext::makeCurrent() {
   if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kDefaultFramebufferEdge,
                         kDefaultFramebufferEdge) != GL_TRUE) {
     throw RenderError("OSMesa: OSMesaMakeCurrent failed for the offscreen context");
+  }
+}
+
+void OsmesaContext::release() {
+  if (isCurrent()) {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
 }
 

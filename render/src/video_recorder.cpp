@@ -43,7 +43,7 @@ VideoRecorder::VideoRecorder(const mjModel* m, VideoSettings settings)
   if (!settings_.frames_dir.empty()) {
     frames_ = std::make_unique<PngFrameWriter>(settings_.frames_dir);
   }
-  renderer_ = std::make_unique<OffscreenRenderer>(m, settings_.render);
+  renderer_ = startRenderer(m, settings_.render, settings_.stop);
   frame_.resize(settings_.render.width, settings_.render.height);
 }
 

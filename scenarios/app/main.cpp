@@ -1,10 +1,14 @@
 // aerobull: the testbed's command line. `aerobull --help` lists the commands; each has --help.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <vector>
 
+#ifdef AEROBULL_WITH_RENDER
+#include "aerobull/render/renderer_startup.hpp"
+#endif
 #include "aerobull/sim/mujoco_error.hpp"
 #include "commands.hpp"
 #include "data_root.hpp"
@@ -19,9 +23,7 @@ aerobull::app::Paths defaultPaths() {
   return p;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int runCommandLine(int argc, char** argv) {
   using namespace aerobull::app;
   aerobull::sim::installMujocoHandlers();
   Paths paths = defaultPaths();
@@ -61,4 +63,21 @@ int main(int argc, char** argv) {
     return kExitCouldNotRun;
   }
   return kExitInvalidInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int rc = runCommandLine(argc, argv);
+#ifdef AEROBULL_WITH_RENDER
+  // a renderer start-up abandoned on a signal may still be inside Mesa: end without the exit
+  // handlers it would race (renderer_startup.hpp); the outputs were cleaned up before this
+  if (aerobull::render::renderStartupsAbandoned() > 0) {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(rc);
+  }
+#endif
+  return rc;
 }

@@ -174,8 +174,7 @@ int runCommand(const Paths& paths, const RunArgs& args) {
     options.observer = [&](const sim::Plant& plant, const scenarios::Sample& s,
                            const std::string& phase) {
       timeseries->write(s);
-      // the renderer's start-up (~1 s) cannot be interrupted: none once the run is to stop
-      if (interrupted()) return;
+      if (interrupted()) return;  // the run ends at its next step
       if (!video) {
         requireCameras(plant.model(), args.camera);
         render::VideoSettings vs;
@@ -188,7 +187,12 @@ int runCommand(const Paths& paths, const RunArgs& args) {
         vs.render.shadows = args.shadows;
         vs.render.multisamples = args.multisamples;
         vs.render.setViews(args.camera);
-        video = std::make_unique<render::VideoRecorder>(plant.model(), vs);
+        vs.stop = &interruptFlag();
+        try {
+          video = std::make_unique<render::VideoRecorder>(plant.model(), vs);
+        } catch (const render::RenderStartupInterrupted&) {
+          return;  // ffmpeg is gone with the encoder; the run ends at its next step
+        }
       }
       video->onStep(plant.model(), plant.data(),
                     render::makeScenarioOverlay(phase, s.delta_p_m, s.plate_m, s.force_N));

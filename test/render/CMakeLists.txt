@@ -9,7 +9,7 @@ aerobull_add_test(NAME render_unit_test
   LABELS fast)
 
 aerobull_add_test(NAME render_image_test
-  SOURCES offscreen_renderer_test.cpp render_test_support.cpp
+  SOURCES offscreen_renderer_test.cpp renderer_startup_test.cpp render_test_support.cpp
   LIBS aerobull::render aerobull::angles
   LABELS fast)
 

@@ -34,6 +34,8 @@ wait_for() {
   done
   return 1
 }
+# the ffmpeg the run $pid started, in $ffmpeg
+ffmpeg_pid_of_run() { ffmpeg=$(pgrep -P $pid ffmpeg) && [[ -n $ffmpeg ]]; }
 # hidden files (temporaries) in a folder, and the stages of its commands beside it
 leftovers() {
   find "$1" -mindepth 1 -name '.*' 2>/dev/null
@@ -62,14 +64,39 @@ elapsed=$(($(now_ms) - t0))
   ok "run: one line saying where it stopped and that nothing was written" || { bad "run: message"; cat "$tmp/e"; }
 [[ -z $(ls -A "$tmp/sigint") ]] && ok "run: no output folder, no stage left" || bad "run: left $(ls -A "$tmp/sigint")"
 
+# --- SIGINT during the video renderer's start-up (1-2.5 s here, built on a worker thread the run
+# waits for, renderer_startup.hpp): the run stops within a second, not after the start-up ---------
+mkdir "$tmp/startup"
+"$bin" run "$tmp/long_push.yaml" --out "$tmp/startup/run" --no-plots --video "$tmp/startup/v.mp4" \
+  --width 64 --height 48 --fps 5 >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+if wait_for ffmpeg_pid_of_run; then
+  t0=$(now_ms)
+  kill -INT $pid
+  wait $pid
+  rc=$?
+  elapsed=$(($(now_ms) - t0))
+  [[ $rc == 130 ]] && ok "video start-up: SIGINT exits 130" || { bad "video start-up: exit $rc"; cat "$tmp/e"; }
+  ((elapsed < 1000)) && ok "video start-up: stopped ${elapsed} ms after SIGINT" ||
+    bad "video start-up: took ${elapsed} ms (the start-up was waited for)"
+  kill -0 "$ffmpeg" 2>/dev/null && bad "video start-up: ffmpeg $ffmpeg still running" || ok "video start-up: ffmpeg ended"
+  [[ $(wc -l <"$tmp/e") == 1 ]] && grep -qE '^aerobull run: interrupted \(SIGINT\) at t = ' "$tmp/e" &&
+    ok "video start-up: one line" || { bad "video start-up: message"; cat "$tmp/e"; }
+  [[ -z $(ls -A "$tmp/startup") ]] && ok "video start-up: no video, no temporary, no output folder" ||
+    bad "video start-up: left $(ls -A "$tmp/startup")"
+else
+  wait $pid
+  grep -q 'no renderer' "$tmp/e" && echo "skip video start-up (no renderer in this build)" ||
+    { bad "video start-up: ffmpeg never started"; cat "$tmp/e"; }
+fi
+
 # --- SIGTERM during run --video: exit 143, ffmpeg ended, no video and no temporary ---------------
 mkdir "$tmp/sigterm"
 "$bin" run "$tmp/long_push.yaml" --out "$tmp/sigterm/run" --no-plots --video "$tmp/sigterm/v.mp4" \
   --width 64 --height 48 --fps 5 >"$tmp/o" 2>"$tmp/e" &
 pid=$!
-ffmpeg_pid() { ffmpeg=$(pgrep -P $pid ffmpeg) && [[ -n $ffmpeg ]]; }
-if wait_for ffmpeg_pid; then
-  sleep 0.5  # the renderer's start-up (~1 s, not interruptible) overlaps ffmpeg's
+if wait_for ffmpeg_pid_of_run; then
+  sleep 3  # past the renderer's start-up: the stop now comes between frames
   t0=$(now_ms)
   kill -TERM $pid
   wait $pid

@@ -93,6 +93,10 @@ class OffscreenRenderer {
   /// (VideoEncoder's bottom_up), so a frame is copied once, by glReadPixels, and never flipped.
   void renderBottomUp(const mjModel* m, const mjData* d, const Overlay* overlay, std::uint8_t* rgb);
 
+  /// Unbinds the GL context from the calling thread, so the next render() may come from
+  /// another one (renderer_startup.hpp builds renderers on a worker thread).
+  void releaseContext();
+
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
   const RenderSettings& settings() const { return settings_; }

@@ -35,6 +35,10 @@ class OsmesaContext {
   /// @throws RenderError when OSMesaMakeCurrent fails.
   void makeCurrent();
 
+  /// Unbinds this context from the calling thread when it is current there, so that another
+  /// thread may make it current (a context is current on one thread at a time).
+  void release();
+
   /// True when this context is current on the calling thread.
   bool isCurrent() const;
 

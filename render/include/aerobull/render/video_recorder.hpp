@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "aerobull/render/offscreen_renderer.hpp"
 #include "aerobull/render/overlays.hpp"
 #include "aerobull/render/png_writer.hpp"
+#include "aerobull/render/renderer_startup.hpp"
 #include "aerobull/render/video_encoder.hpp"
 
 namespace aerobull::render {
@@ -28,6 +30,9 @@ struct VideoSettings {
   RenderSettings render;  ///< size, camera, shadows, multisampling, arrows
   /// ffmpeg program, preset, crf, queue length. Size, fps and output are taken from above.
   EncoderSettings encoder;
+  /// A signal handler's flag, or nullptr: once it is true the renderer's start-up is abandoned
+  /// within 20 ms (renderer_startup.hpp) and the constructor throws RenderStartupInterrupted.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Renderer + frame clock + encoder. Typical use in the runner:
@@ -39,15 +44,18 @@ struct VideoSettings {
 ///       render::makeScenarioOverlay(phase.name, delta_p_m, l_m, force_N)); }
 ///   video.finish();
 ///
-/// Rendering happens on the calling thread (llvmpipe already spreads one frame over all cores,
-/// so a separate render thread would not make frames faster); encoding runs on the encoder's
-/// writer thread and in ffmpeg, overlapping with the simulation. Without a PNG export a frame is
-/// read by glReadPixels straight into a buffer of the encoder's bounded queue and reaches
-/// ffmpeg's pipe without another copy (see VideoEncoder::acquire).
+/// The renderer is built on a worker thread the caller waits for (startRenderer, so a stop
+/// flag can end the wait); frames are rendered on the calling thread (llvmpipe already spreads one
+/// frame over all cores, so a separate render thread would not make frames faster); encoding runs
+/// on the encoder's writer thread and in ffmpeg, overlapping with the simulation. Without a PNG
+/// export a frame is read by glReadPixels straight into a buffer of the encoder's bounded queue and
+/// reaches ffmpeg's pipe without another copy (see VideoEncoder::acquire).
 class VideoRecorder {
  public:
   /// @throws RenderError / std::invalid_argument as OffscreenRenderer, VideoEncoder,
-  /// PngFrameWriter and FrameClock; also when neither a video nor a frames directory is asked.
+  /// PngFrameWriter and FrameClock; also when neither a video nor a frames directory is asked;
+  /// RenderStartupInterrupted when settings.stop rose during the renderer's start-up (the
+  /// encoder is then gone: ffmpeg killed, its temporary file removed).
   VideoRecorder(const mjModel* m, VideoSettings settings);
 
   /// Call after every physics or control step. Renders one picture when at least one frame is

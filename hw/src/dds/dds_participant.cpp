@@ -16,6 +16,12 @@ namespace fdds = eprosima::fastdds::dds;
 namespace {
 constexpr std::uint32_t kInitialAnnouncements = 50;
 constexpr std::uint32_t kInitialAnnouncementPeriod_ns = 100000000;  // 0.1 s
+// Participant ids whose well-known discovery ports a participant announces itself to (Fast DDS's
+// default is 4). Each new participant of a process takes the next id, so the third pair a test
+// process made (ids 4 and 5) found nobody; 32 covers a test binary's every pair, and a vehicle's
+// companion and PX4 bridge use ids 0 and 1. Each id is one small datagram per announcement, on
+// loopback.
+constexpr std::uint32_t kDiscoveredParticipantIds = 32;
 }  // namespace
 
 void validateDomainId(int domain_id) {
@@ -40,9 +46,10 @@ DdsParticipant::DdsParticipant(int domain_id, const std::string& name, int recei
   qos.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  udp->maxInitialPeersRange = kDiscoveredParticipantIds;
   qos.transport().user_transports.push_back(udp);
   // discovery by unicast: port 0 makes Fast DDS try the well-known ports of the first
-  // participant ids of the domain
+  // kDiscoveredParticipantIds participant ids of the domain
   eprosima::fastrtps::rtps::Locator_t peer;
   peer.kind = LOCATOR_KIND_UDPv4;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);

@@ -54,6 +54,22 @@ TEST(PrivateDomainId, TwoReservationsFromTheSameStartGetTwoIds) {
   EXPECT_EQ(test::privateDomainId(), test::privateDomainId()) << "one id per process";
 }
 
+TEST(DdsDiscovery, EveryPairOfParticipantsOneProcessMakesFindsEachOther) {
+  disableIntraprocessDelivery();
+  // each participant takes the next participant id of the process; Fast DDS announced itself
+  // to the first 4 ids' ports only, so the third pair (ids 4 and 5) never matched
+  // (dds_participant.cpp, kDiscoveredParticipantIds)
+  for (int pair = 1; pair <= 5; ++pair) {
+    DdsParticipant px4(test::privateDomainId(), "test px4");
+    DdsParticipant companion(test::privateDomainId(), "test companion");
+    DdsStateSource source(companion);
+    DdsWriter<msg::VehicleOdometry_PubSubType> writer(px4, kVehicleOdometry, kPx4WriterQos);
+    EXPECT_TRUE(waitFor([&] { return writer.matchedReaders() > 0 && source.matchedWriters() > 0; },
+                        kDiscoveryTimeout_s))
+        << "pair " << pair;
+  }
+}
+
 TEST_F(DdsLoopback, OdometryReachesTheLoopConverted) {
   DdsStateSource source(companion_);
   DdsWriter<msg::VehicleOdometry_PubSubType> writer(px4_, kVehicleOdometry, kPx4WriterQos);

@@ -11,6 +11,7 @@ add_library(aerobull_model_tools
   tools/src/description_check.cpp
   tools/src/uri_resolver.cpp
   tools/src/mesh_conversion.cpp
+  tools/src/ply_check.cpp
   tools/src/mjcf_writer.cpp
   tools/src/urdf_import.cpp
 )

@@ -5,7 +5,7 @@ endif()
 
 aerobull_add_test(NAME model_tools_test
   SOURCES urdf_check_test.cpp urdf_import_test.cpp malformed_input_test.cpp mjcf_visuals_test.cpp
-          model_test_support.cpp
+          ply_check_test.cpp model_test_support.cpp
   LIBS aerobull::model_tools LABELS fast)
 target_compile_definitions(model_tools_test PRIVATE
   AEROBULL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -10,15 +10,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "aerobull/model_tools/model_tool_error.hpp"
+#include "ply_check.hpp"
 
 namespace aerobull::model_tools {
 
@@ -45,63 +44,6 @@ void setPrimitiveTypesFromFaces(const aiScene& scene, const std::string& source)
   }
 }
 
-// assimp 5.2.5's PLY reader never returns on some malformed headers and frees memory it did
-// not allocate on others (found by fuzz_mesh: a header whose element lines were lost, an
-// element without its count; test/fuzz/regressions/mesh/). So a .ply file's header must follow
-// the PLY grammar before assimp reads it: "ply", "format ascii|binary_little_endian|
-// binary_big_endian 1.0", then comment, obj_info, "element NAME COUNT" and "property TYPE NAME"
-// or "property list TYPE TYPE NAME" lines (a property after an element), then end_header.
-void checkPlyHeader(const std::string& source) {
-  std::string ext = std::filesystem::path(source).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".ply") return;
-  constexpr int kMaxHeaderLines = 10000;
-  std::ifstream in(source, std::ios::binary);
-  std::string line;
-  bool in_element = false;
-  for (int n = 1; n <= kMaxHeaderLines && std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
-    const std::string keyword = w.empty() ? "" : w[0];
-    const auto isCount = [](const std::string& t) {
-      return !t.empty() && t.size() <= 9 &&
-             std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
-    };
-    bool ok = false;
-    const char* allowed = "";
-    if (n == 1) {
-      ok = line == "ply";
-      allowed = "ply";
-    } else if (n == 2) {
-      ok = w.size() == 3 && keyword == "format" && w[2] == "1.0" &&
-           (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian");
-      allowed = "format ascii|binary_little_endian|binary_big_endian 1.0";
-    } else {
-      allowed =
-          "comment, obj_info, element NAME COUNT, property TYPE NAME, "
-          "property list TYPE TYPE NAME, end_header";
-      if (keyword == "comment" || keyword == "obj_info") {
-        ok = true;
-      } else if (keyword == "element") {
-        ok = w.size() == 3 && isCount(w[2]);
-        in_element = in_element || ok;
-      } else if (keyword == "property") {
-        ok = in_element && (w.size() == 3 || (w.size() == 5 && w[1] == "list"));
-      } else if (keyword == "end_header" && w.size() == 1 && in_element) {
-        return;
-      }
-    }
-    if (!ok) {
-      throw InvalidModelError(source + ":" + std::to_string(n) + ": not a PLY header line: \"" +
-                              line.substr(0, 40) + "\" (allowed: " + allowed + ")");
-    }
-  }
-  throw InvalidModelError(source + ": the PLY header has no end_header (allowed: at most " +
-                          std::to_string(kMaxHeaderLines) + " header lines)");
-}
-
 }  // namespace
 
 bool meshFormatSupported(const std::string& extension) {
@@ -124,7 +66,7 @@ MeshStats convertMeshToObj(const std::string& source, const Eigen::Vector3d& sca
                             " bytes (allowed: at most " + std::to_string(limits.max_file_bytes) +
                             " bytes)");
   }
-  checkPlyHeader(source);
+  checkPlyBeforeAssimp(source, limits);
   Assimp::Importer importer;
   // URDF meshes are z-up whatever a COLLADA file declares; its <unit> still converts to metres
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

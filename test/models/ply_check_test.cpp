@@ -206,6 +206,14 @@ TEST_F(PlyCheck, HeadersAssimpWouldMisreadAreRefused) {
             mesh +
                 ":8: list count type \"float\" (allowed: char, int8, uchar, uint8, short, "
                 "int16, ushort, uint16, int, int32, uint, uint32)");
+  // end_header at the end of the file: assimp compared it with the previous line's bytes after
+  // it and, on fuzz_mesh's input (test/fuzz/regressions/mesh/
+  // ply_end_header_at_end_of_file_hangs.ply), never returned
+  EXPECT_EQ(messageFor("ply\nformat ascii 1.0\nelement a 0\nend_header"),
+            mesh +
+                ":4: end_header ends the file without a line end (allowed: end_header and "
+                "\\n; assimp 5.2.5 reads on into the previous line's bytes and may never "
+                "return)");
   // a NUL in a header line (assimp's line reader ends the line there)
   std::string nul = triangle("3 0 1 2\n");
   nul.insert(nul.find("\nproperty float y"), std::string("\0junk", 5));

@@ -37,10 +37,15 @@
 //   property lines. Refused.
 // - It reads ASCII values in place (strtoul10, strtol10, fast_atoreal_move): a value that is not
 //   a whole number of its type is read in part, and a line with fewer values than its
-//   properties is read on into the previous line's bytes. Refused: a line that does not hold
-//   exactly its values, each whole, ending in \n.
+//   properties, or a last line without its line end, is read on into the previous line's
+//   bytes (a last face "3 2 1 0" after "3 0 1 2345" read as 2 1 345). Refused: a line that does
+//   not hold exactly its values, each whole, ending in \n.
 // - Its line reader also ends a header line at \0, \r or \f, and splits words at spaces and
 //   tabs only. Refused: control bytes in the header.
+// - An end_header at the very end of the file, without a line end, is compared with the
+//   previous line's bytes after it; when one is not a space the header never ends and the reader
+//   never returns (fuzz_mesh, 20-minute run of 2026-12-20; regression
+//   ply_end_header_at_end_of_file_hangs.ply). Refused.
 // The header grammar itself (checked first) is there because the reader hangs on some malformed
 // headers and frees memory it did not allocate on others (regressions ply_header_*, ply_element_*).
 
@@ -228,6 +233,11 @@ PlyHeader readHeader(const std::string& bytes, const std::string& source) {
           header.elements.back().properties.push_back(p);
         }
       } else if (keyword == "end_header" && w.size() == 1 && in_element) {
+        if (end == std::string::npos) {
+          refuse(source, n,
+                 "end_header ends the file without a line end (allowed: end_header and \\n; "
+                 "assimp 5.2.5 reads on into the previous line's bytes and may never return)");
+        }
         header.data_offset = pos;
         header.data_line = n + 1;
         return header;

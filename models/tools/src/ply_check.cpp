@@ -112,16 +112,6 @@ struct PlyHeader {
   int data_line = 0;            // its line number
 };
 
-[[noreturn]] void refuse(const std::string& source, int line, const std::string& what) {
-  throw InvalidModelError(source + ":" + std::to_string(line) + ": " + what);
-}
-
-[[noreturn]] void refuseInstance(const std::string& source, const PlyElement& e, std::uint64_t k,
-                                 const std::string& what) {
-  throw InvalidModelError(source + ": element " + e.name + " instance " + std::to_string(k) +
-                          " of " + std::to_string(e.count) + ": " + what);
-}
-
 // at most `max` bytes of `text` for a message, control bytes shown as '?': one line whatever
 // the file holds
 std::string excerpt(const std::string& text, std::size_t max) {
@@ -130,6 +120,16 @@ std::string excerpt(const std::string& text, std::size_t max) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   }
   return out;
+}
+
+[[noreturn]] void refuse(const std::string& source, int line, const std::string& what) {
+  throw InvalidModelError(source + ":" + std::to_string(line) + ": " + what);
+}
+
+[[noreturn]] void refuseInstance(const std::string& source, const PlyElement& e, std::uint64_t k,
+                                 const std::string& what) {
+  throw InvalidModelError(source + ": element " + excerpt(e.name, 40) + " instance " +
+                          std::to_string(k) + " of " + std::to_string(e.count) + ": " + what);
 }
 
 // words as assimp splits them: at spaces and tabs only
@@ -209,7 +209,7 @@ PlyHeader readHeader(const std::string& bytes, const std::string& source) {
         if (ok && interrupting_line != 0) {
           refuse(source, interrupting_line,
                  "a comment or obj_info line between the property lines of element " +
-                     header.elements.back().name +
+                     excerpt(header.elements.back().name, 40) +
                      " (allowed: before the first element or after an element's last property; "
                      "assimp 5.2.5 drops the property lines after it)");
         }
@@ -271,7 +271,7 @@ void checkElements(const PlyHeader& header, const std::string& source, const Mes
   for (std::size_t i = 0; i < header.elements.size(); ++i) {
     const PlyElement& e = header.elements[i];
     const std::string declared =
-        "element " + e.name + " of " + std::to_string(e.count) + " instances";
+        "element " + excerpt(e.name, 40) + " of " + std::to_string(e.count) + " instances";
     if (e.count > 0 && e.properties.empty()) {
       refuse(source, e.line, declared + " has no property (allowed: a property line after it)");
     }
@@ -334,8 +334,8 @@ void checkCountsAgainstFileSize(const PlyHeader& header, const std::string& sour
     const std::uint64_t left = data - needed, allowed = left / per;
     if (e.count > allowed) {
       refuse(source, e.line,
-             "element " + e.name + " of " + std::to_string(e.count) + " instances of at least " +
-                 std::to_string(per) + " bytes each (" +
+             "element " + excerpt(e.name, 40) + " of " + std::to_string(e.count) +
+                 " instances of at least " + std::to_string(per) + " bytes each (" +
                  (header.ascii ? "ASCII: a digit and a separator per property"
                                : "binary: its properties' sizes") +
                  ") in the " + std::to_string(left) +
@@ -394,7 +394,7 @@ void checkAsciiData(const PlyHeader& header, const std::string& bytes, const std
       const std::size_t end = bytes.find('\n', pos);
       if (end == std::string::npos) {
         refuse(source, n,
-               "the line of element " + e.name + " instance " + std::to_string(k) +
+               "the line of element " + excerpt(e.name, 40) + " instance " + std::to_string(k) +
                    " has no line end (allowed: every element line ends in \\n)");
       }
       std::string line = bytes.substr(pos, end - pos);
@@ -406,12 +406,12 @@ void checkAsciiData(const PlyHeader& header, const std::string& bytes, const std
       const auto value = [&](const PlyType& type, const std::string& what) {
         if (t >= w.size()) {
           refuse(source, n,
-                 "element " + e.name + " line ends before its " + what +
+                 "element " + excerpt(e.name, 40) + " line ends before its " + what +
                      " (allowed: a value per property, a list's count and its entries)");
         }
         if (!wholeValue(w[t], type)) {
           refuse(source, n,
-                 "element " + e.name + " " + what + " \"" + excerpt(w[t], 20) +
+                 "element " + excerpt(e.name, 40) + " " + what + " \"" + excerpt(w[t], 20) +
                      "\" (allowed: " + valueName(type) + ")");
         }
         return w[t++];
@@ -419,31 +419,33 @@ void checkAsciiData(const PlyHeader& header, const std::string& bytes, const std
       for (std::size_t j = 0; j < e.properties.size(); ++j) {
         const PlyProperty& p = e.properties[j];
         if (!p.count_type) {
-          value(*p.type, "property " + p.name);
+          value(*p.type, "property " + excerpt(p.name, 40));
           continue;
         }
-        std::string count_text = value(*p.count_type, "list " + p.name + " count");
+        std::string count_text = value(*p.count_type, "list " + excerpt(p.name, 40) + " count");
         if (count_text[0] == '+') count_text.erase(0, 1);
         const std::uint64_t max = maxCount(*p.count_type);
         if (count_text[0] == '-' || count_text.size() > 10 || std::stoull(count_text) > max) {
           refuse(source, n,
-                 "element " + e.name + " list " + p.name + " count " + excerpt(count_text, 20) +
-                     " (allowed: 0 to " + std::to_string(max) + " for " + p.count_type->name + ")");
+                 "element " + excerpt(e.name, 40) + " list " + excerpt(p.name, 40) + " count " +
+                     excerpt(count_text, 20) + " (allowed: 0 to " + std::to_string(max) + " for " +
+                     p.count_type->name + ")");
         }
         const std::uint64_t count = std::stoull(count_text), held = w.size() - t;
         if (count > held) {
           refuse(source, n,
-                 "element " + e.name + " list " + p.name + " of " + std::to_string(count) +
-                     " entries, its line holds " + std::to_string(held) +
+                 "element " + excerpt(e.name, 40) + " list " + excerpt(p.name, 40) + " of " +
+                     std::to_string(count) + " entries, its line holds " + std::to_string(held) +
                      " more values (allowed: at most " + std::to_string(held) + ")");
         }
-        for (std::uint64_t m = 0; m < count; ++m) value(*p.type, "list " + p.name + " entry");
+        for (std::uint64_t m = 0; m < count; ++m)
+          value(*p.type, "list " + excerpt(p.name, 40) + " entry");
         if (static_cast<int>(j) == index_list) index_count = count;
         if (static_cast<int>(j) == texcoord_list) texcoord_count = count;
       }
       if (t != w.size()) {
         refuse(source, n,
-               "element " + e.name + " line holds " + std::to_string(w.size()) +
+               "element " + excerpt(e.name, 40) + " line holds " + std::to_string(w.size()) +
                    " values (allowed: " + std::to_string(t) + ", its properties')");
       }
       if (texcoord_count != 0 && texcoord_count != 2 * index_count) {
@@ -493,10 +495,10 @@ void checkBinaryData(const PlyHeader& header, const std::string& bytes, const st
         const std::uint64_t allowed = left / static_cast<std::uint64_t>(p.type->bytes);
         if (count < 0 || static_cast<std::uint64_t>(count) > allowed) {
           refuseInstance(source, e, k,
-                         "list " + p.name + " of " + std::to_string(count) + " entries of " +
-                             std::to_string(p.type->bytes) + " bytes, " + std::to_string(left) +
-                             " bytes left in the file (allowed: 0 to " + std::to_string(allowed) +
-                             ")");
+                         "list " + excerpt(p.name, 40) + " of " + std::to_string(count) +
+                             " entries of " + std::to_string(p.type->bytes) + " bytes, " +
+                             std::to_string(left) + " bytes left in the file (allowed: 0 to " +
+                             std::to_string(allowed) + ")");
         }
         pos += static_cast<std::size_t>(count) * static_cast<std::size_t>(p.type->bytes);
         if (static_cast<int>(j) == index_list) index_count = count;

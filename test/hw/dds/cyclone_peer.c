@@ -83,6 +83,14 @@ int main(int argc, char** argv) {
 
   int echoes = 0;
   const double end_s = now_s() + timeout_s;
+  /* A best-effort echo written before this writer has matched the test's reader is lost, and
+   * discovery is not symmetric: the test may see this writer (and start publishing) before this
+   * writer sees its reader. Echo only once it has; the full suite's parallel run lost all 5. */
+  dds_publication_matched_status_t matched = {0};
+  while (now_s() < end_s &&
+         (dds_get_publication_matched_status(writer, &matched) < 0 || matched.current_count == 0)) {
+    dds_sleepfor(DDS_MSECS(2));
+  }
   while (echoes < echoes_wanted && now_s() < end_s) {
     px4_msgs_msg_dds__ActuatorMotors_ motors;
     void* samples[1] = {&motors};

@@ -68,9 +68,9 @@ typename DynamixelBus<Codec>::StatusPacket DynamixelBus<Codec>::read(std::uint8_
                                                                      Address address,
                                                                      Address length, int retries) {
   if constexpr (std::is_same_v<Codec, Protocol1Codec>) {
-    return exchange(protocol1::encodeRead(id, address, length), id, retries, "read");
+    return exchange(protocol1::encodeRead(id, address, length), id, retries, "read", length);
   } else {
-    return exchange(protocol2::encodeRead(id, address, length), id, retries, "read");
+    return exchange(protocol2::encodeRead(id, address, length), id, retries, "read", length);
   }
 }
 
@@ -110,7 +110,8 @@ void DynamixelBus<Codec>::syncWrite(Address address, Address data_length,
 
 template <class Codec>
 typename DynamixelBus<Codec>::StatusPacket DynamixelBus<Codec>::exchange(
-    const typename Codec::Packet& request, std::uint8_t id, int retries, const char* what) {
+    const typename Codec::Packet& request, std::uint8_t id, int retries, const char* what,
+    std::size_t expected_params) {
   if (id == Codec::kBroadcastId) {
     throw std::invalid_argument(std::string(Codec::kName) + " " + what +
                                 ": a single reply cannot be awaited from the broadcast ID");
@@ -120,7 +121,20 @@ typename DynamixelBus<Codec>::StatusPacket DynamixelBus<Codec>::exchange(
       // a late reply to an earlier, timed-out request would otherwise be taken for this one
       transport_.discardInput();
       transport_.write(request.data(), request.size());
-      return receive(id, what);
+      StatusPacket status = receive(id, what);
+      // the late reply can also come after the discard: a timed-out write's status (no data)
+      // then answers this read (seen in the SITL tests on a loaded host). An error-free reply to
+      // a read carries exactly its length, so another size is retried like a corrupt reply.
+      if (expected_params != kAnyParams && status.error == 0 &&
+          status.params.size() != expected_params) {
+        throw PacketError(PacketFault::kUnexpectedReply,
+                          std::string(Codec::kName) + " " + what + " to ID " + std::to_string(id) +
+                              " on " + transport_.name() + ": reply carries " +
+                              std::to_string(status.params.size()) + " data bytes, expected " +
+                              std::to_string(expected_params) +
+                              " (a late reply to an earlier request)");
+      }
+      return status;
     } catch (const DynamixelError&) {
       if (attempt >= retries) throw;
     }

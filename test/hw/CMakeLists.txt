@@ -5,6 +5,8 @@ aerobull_add_test(NAME hw_dynamixel_protocol1_test SOURCES dynamixel_protocol1_t
                   LIBS aerobull::hw_io LABELS fast)
 aerobull_add_test(NAME hw_dynamixel_protocol2_test SOURCES dynamixel_protocol2_test.cpp
                   LIBS aerobull::hw_io LABELS fast)
+aerobull_add_test(NAME hw_dynamixel_bus_test SOURCES dynamixel_bus_test.cpp
+                  LIBS aerobull::hw_io LABELS fast)
 aerobull_add_test(NAME hw_unit_maps_test SOURCES unit_maps_test.cpp
                   LIBS aerobull::hw_io LABELS fast)
 aerobull_add_test(NAME hw_serial_transport_test SOURCES serial_transport_test.cpp

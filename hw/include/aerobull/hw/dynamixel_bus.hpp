@@ -73,8 +73,11 @@ class DynamixelBus {
   const DynamixelBusParams& params() const { return params_; }
 
  private:
+  // expected_params: the data bytes an error-free reply must carry (a read's length), or
+  // kAnyParams
+  static constexpr std::size_t kAnyParams = static_cast<std::size_t>(-1);
   StatusPacket exchange(const typename Codec::Packet& request, std::uint8_t id, int retries,
-                        const char* what);
+                        const char* what, std::size_t expected_params = kAnyParams);
   StatusPacket receive(std::uint8_t id, const char* what);
 
   Transport& transport_;

@@ -489,8 +489,10 @@ inline constexpr double kCornerColourTol_levels = 40.0;
 /// exactly; the encoder's handling of the last frame may add or drop one.
 inline constexpr double kVideoFrameCountTol = 1.0;
 /// How long a renderer start-up whose stop flag is already raised may keep its caller [s]: one
-/// 20 ms poll and the thread's launch; a start-up that was waited for takes 1-2.5 s here, so
-/// the bound leaves a loaded machine 25x the poll and still fails a waited-for start-up.
+/// 20 ms poll and the thread's launch, with 25x that for a loaded machine. A start-up that is
+/// waited for takes 0.2-0.3 s on the tests' small scene when idle (1-2.5 s for the pushing scene
+/// under load), so this bound is not what tells the two apart; the abandoned worker still
+/// counted when the call returns is.
 inline constexpr double kAbandonedStartupWait_s = 0.5;
 /// How long an abandoned start-up's worker may take to finish by itself [s]: a whole start-up
 /// and warm-up frame (1-3 s here) with a loaded machine's slack.

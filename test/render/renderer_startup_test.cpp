@@ -53,6 +53,7 @@ TEST(RendererStartup, ARaisedStopEndsTheWaitAndTheWorkerCleansUp) {
   const double waited_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(waited_s, test::kAbandonedStartupWait_s);
+  // the call returned while the worker still builds: it did not wait for the start-up
   EXPECT_EQ(renderStartupsAbandoned(), 1);
   // the worker finishes its start-up by itself (its own model copy: `sim` may go first)
   sim.reset();

@@ -64,56 +64,45 @@ elapsed=$(($(now_ms) - t0))
   ok "run: one line saying where it stopped and that nothing was written" || { bad "run: message"; cat "$tmp/e"; }
 [[ -z $(ls -A "$tmp/sigint") ]] && ok "run: no output folder, no stage left" || bad "run: left $(ls -A "$tmp/sigint")"
 
-# --- SIGINT during the video renderer's start-up (1-2.5 s here, built on a worker thread the run
-# waits for, renderer_startup.hpp): the run stops within a second, not after the start-up ---------
-mkdir "$tmp/startup"
-"$bin" run "$tmp/long_push.yaml" --out "$tmp/startup/run" --no-plots --video "$tmp/startup/v.mp4" \
-  --width 64 --height 48 --fps 5 >"$tmp/o" 2>"$tmp/e" &
-pid=$!
-if wait_for ffmpeg_pid_of_run; then
+# A run --video stopped by a signal: exit 128 + the signal, within bound_ms, ffmpeg ended, one
+# line, no video, no temporary and no output folder.
+# Usage: video_stop_case LABEL DIR SIGNAL RC BOUND_MS DELAY_S  (the signal DELAY_S after ffmpeg
+# appeared)
+video_stop_case() {
+  local label=$1 dir=$tmp/$2 sig=$3 want_rc=$4 bound_ms=$5 delay_s=$6
+  mkdir "$dir"
+  "$bin" run "$tmp/long_push.yaml" --out "$dir/run" --no-plots --video "$dir/v.mp4" \
+    --width 64 --height 48 --fps 5 >"$tmp/o" 2>"$tmp/e" &
+  pid=$!
+  if ! wait_for ffmpeg_pid_of_run; then
+    wait $pid
+    grep -q 'no renderer' "$tmp/e" && echo "skip $label (no renderer in this build)" ||
+      { bad "$label: ffmpeg never started"; cat "$tmp/e"; }
+    return
+  fi
+  sleep "$delay_s"
+  local t0 rc elapsed
   t0=$(now_ms)
-  kill -INT $pid
+  kill -"$sig" $pid
   wait $pid
   rc=$?
   elapsed=$(($(now_ms) - t0))
-  [[ $rc == 130 ]] && ok "video start-up: SIGINT exits 130" || { bad "video start-up: exit $rc"; cat "$tmp/e"; }
-  ((elapsed < 1000)) && ok "video start-up: stopped ${elapsed} ms after SIGINT" ||
-    bad "video start-up: took ${elapsed} ms (the start-up was waited for)"
-  kill -0 "$ffmpeg" 2>/dev/null && bad "video start-up: ffmpeg $ffmpeg still running" || ok "video start-up: ffmpeg ended"
-  [[ $(wc -l <"$tmp/e") == 1 ]] && grep -qE '^aerobull run: interrupted \(SIGINT\) at t = ' "$tmp/e" &&
-    ok "video start-up: one line" || { bad "video start-up: message"; cat "$tmp/e"; }
-  [[ -z $(ls -A "$tmp/startup") ]] && ok "video start-up: no video, no temporary, no output folder" ||
-    bad "video start-up: left $(ls -A "$tmp/startup")"
-else
-  wait $pid
-  grep -q 'no renderer' "$tmp/e" && echo "skip video start-up (no renderer in this build)" ||
-    { bad "video start-up: ffmpeg never started"; cat "$tmp/e"; }
-fi
+  [[ $rc == "$want_rc" ]] && ok "$label: SIG$sig exits $want_rc" || { bad "$label: SIG$sig exit $rc"; cat "$tmp/e"; }
+  ((elapsed < bound_ms)) && ok "$label: stopped ${elapsed} ms after SIG$sig" || bad "$label: took ${elapsed} ms"
+  kill -0 "$ffmpeg" 2>/dev/null && bad "$label: ffmpeg $ffmpeg still running" || ok "$label: ffmpeg ended"
+  [[ $(wc -l <"$tmp/e") == 1 ]] && grep -qE "^aerobull run: interrupted \(SIG$sig\) at t = " "$tmp/e" &&
+    ok "$label: one line" || { bad "$label: message"; cat "$tmp/e"; }
+  [[ -z $(ls -A "$dir") ]] && ok "$label: no video, no temporary, no output folder" ||
+    bad "$label: left $(ls -A "$dir")"
+}
 
-# --- SIGTERM during run --video: exit 143, ffmpeg ended, no video and no temporary ---------------
-mkdir "$tmp/sigterm"
-"$bin" run "$tmp/long_push.yaml" --out "$tmp/sigterm/run" --no-plots --video "$tmp/sigterm/v.mp4" \
-  --width 64 --height 48 --fps 5 >"$tmp/o" 2>"$tmp/e" &
-pid=$!
-if wait_for ffmpeg_pid_of_run; then
-  sleep 3  # past the renderer's start-up: the stop now comes between frames
-  t0=$(now_ms)
-  kill -TERM $pid
-  wait $pid
-  rc=$?
-  elapsed=$(($(now_ms) - t0))
-  [[ $rc == 143 ]] && ok "run --video: SIGTERM exits 143" || { bad "run --video: SIGTERM exit $rc"; cat "$tmp/e"; }
-  ((elapsed < max_stop_ms)) && ok "run --video: stopped ${elapsed} ms after SIGTERM" || bad "run --video: took ${elapsed} ms"
-  kill -0 "$ffmpeg" 2>/dev/null && bad "run --video: ffmpeg $ffmpeg still running" || ok "run --video: ffmpeg ended"
-  [[ $(wc -l <"$tmp/e") == 1 ]] && grep -qE '^aerobull run: interrupted \(SIGTERM\) at t = ' "$tmp/e" &&
-    ok "run --video: one line" || { bad "run --video: message"; cat "$tmp/e"; }
-  [[ -z $(ls -A "$tmp/sigterm") ]] && ok "run --video: no video, no temporary, no output folder" ||
-    bad "run --video: left $(ls -A "$tmp/sigterm")"
-else
-  wait $pid
-  grep -q 'no renderer' "$tmp/e" && echo "skip run --video (no renderer in this build)" ||
-    { bad "run --video: ffmpeg never started"; cat "$tmp/e"; }
-fi
+# --- SIGINT during the video renderer's start-up (1-2.5 s here, built on a worker thread the run
+# waits for, renderer_startup.hpp): within the issue's second. Measured 19-80 ms. The old binary,
+# which waited for the start-up, took 1181 ms under load but 464 ms idle, so this bound alone
+# does not tell the two apart on a quiet machine; RendererStartup's test checks the mechanism.
+video_stop_case "video start-up" startup INT 130 1000 0
+# --- SIGTERM during run --video, past the renderer's start-up: the stop comes between frames ---
+video_stop_case "run --video" sigterm TERM 143 "$max_stop_ms" 3
 
 # --- SIGTERM while gnuplot draws a plot: gnuplot ended, exit 143, nothing left ----------------
 # a gnuplot that never finishes (first on PATH): without the stop the run would wait a minute
